@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.25)
+project(rlbridge VERSION 0.1.0 LANGUAGES CXX)
+
+# One option per build flavour the test command uses: plain, sanitizers, fuzzing.
+set(RLBRIDGE_SANITIZE "" CACHE STRING "Sanitizers to build with: empty, 'address,undefined' or 'thread'")
+option(RLBRIDGE_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(RLBRIDGE_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(RLBRIDGE_SANITIZE)
+  add_compile_options(-fsanitize=${RLBRIDGE_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${RLBRIDGE_SANITIZE})
+endif()
+
+find_package(Threads REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS system)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(spdlog REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(GTest REQUIRED)
+if(RLBRIDGE_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+
+# Every header is included by its path from the repository root: "codec/wire/decoder.h".
+include_directories(${PROJECT_SOURCE_DIR})
+
+# Where the shared reference data lives (tests skip with a message when it is absent).
+set(RLBRIDGE_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder beside the checkout")
+
+enable_testing()
+
+add_subdirectory(codec)
+add_subdirectory(core)
+add_subdirectory(environments)
+add_subdirectory(agents)
+add_subdirectory(proxies)
+add_subdirectory(tools)
+add_subdirectory(tests)

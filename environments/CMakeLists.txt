@@ -1,0 +1,1 @@
+# environments/: see README.md for what this layer holds.

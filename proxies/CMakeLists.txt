@@ -1,0 +1,1 @@
+# proxies/: see README.md for what this layer holds.

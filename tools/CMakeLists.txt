@@ -1,0 +1,6 @@
+# tools/: the rlbridge command line. It parses flags, wires objects and prints; no protocol logic.
+# Each subcommand is one file in cli/ that registers itself (see cli/command.h).
+add_executable(rlbridge
+  cli/main.cc
+)
+target_link_libraries(rlbridge PRIVATE rlbridge_codec CLI11::CLI11 spdlog::spdlog Threads::Threads)

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs, from Debian 12's packages, whatever rlbridge needs to build and test that is missing.
+# Idempotent: a second run installs nothing and takes a second.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config
+  libboost-dev libboost-system-dev   # Asio (header-only in Boost 1.74) and its system error codes
+  libeigen3-dev libspdlog-dev libfmt-dev libcli11-dev
+  nlohmann-json3-dev                  # --config FILE (JSON)
+  libgtest-dev libgmock-dev libbenchmark-dev
+  clang-14 libclang-rt-14-dev         # libFuzzer targets and sanitizer runtimes
+  python3                             # the independent Python RL-Glue peer used by the tests
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+done
+
+if ((${#missing[@]} == 0)); then
+  echo "install-deps: everything is installed"
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+sudo_cmd=()
+[[ $(id -u) -ne 0 ]] && sudo_cmd=(sudo)
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
