@@ -23,3 +23,12 @@ endif()
 if(RLBRIDGE_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
+
+# The independent Python RL-Glue peer's own self-test (stdlib only).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_rlglue_peer.py)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME python_peer_selftest
+           COMMAND ${Python3_EXECUTABLE} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/python -p "test_*.py" -v)
+  set_tests_properties(python_peer_selftest PROPERTIES LABELS "python"
+                       ENVIRONMENT "RLBRIDGE_SHARED_DIR=${RLBRIDGE_SHARED_DIR}")
+endif()
