@@ -36,6 +36,12 @@ class Encoder {
   std::span<const std::uint8_t> EncodeEmpty(Code code);
 
  private:
+  // Writes the header, returns where the payload's `payload_bytes` go. Throws std::length_error
+  // when the payload does not fit the 32-bit length field.
+  std::uint8_t* StartFrame(std::int32_t code, std::size_t payload_bytes);
+  std::span<const std::uint8_t> Written(std::size_t payload_bytes) const { return {buffer_.data(), 8 + payload_bytes}; }
+
+  // Only ever grows, so a warm encoder reuses it; its size is the largest frame so far.
   std::vector<std::uint8_t> buffer_;
 };
 

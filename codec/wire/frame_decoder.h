@@ -36,7 +36,8 @@ class FrameDecoder {
   // (then failed() is true and error() says why; the decoder stays failed).
   std::optional<Frame> Next();
 
-  // The peer closed the stream: an error if it closed inside a frame.
+  // The peer closed the stream: an error if it closed inside a frame. Complete frames still
+  // buffered are returned by Next() first; the error is raised once only the partial one is left.
   void FinishStream();
 
   bool failed() const { return error_.has_value(); }
@@ -45,13 +46,25 @@ class FrameDecoder {
   std::uint64_t bytes_consumed() const { return consumed_offset_; }
   // Bytes received but not yet returned as frames (e.g. frames sent right after a handshake).
   std::size_t buffered() const { return end_ - begin_; }
+  // Bytes the buffer holds room for: what a hostile length claim would inflate (it must not).
+  std::size_t buffer_capacity() const { return buffer_.capacity(); }
+
+  static constexpr std::size_t kHeaderBytes = 8;
 
  private:
+  // Room for `n` more bytes after end_: compacts first, grows only if that is not enough.
+  void MakeRoom(std::size_t n);
+  // Fails the decoder if the frame at begin_ has a complete header claiming too much.
+  void CheckHeader();
+  // After FinishStream: fails the decoder if what is left cannot become a frame.
+  void CheckNothingLeft();
+
   Limits limits_;
   std::vector<std::uint8_t> buffer_;
   std::size_t begin_ = 0, end_ = 0;     // unconsumed bytes are buffer_[begin_, end_)
   std::uint64_t consumed_offset_ = 0;   // stream offset of buffer_[begin_]
   std::optional<Error> error_;
+  bool finished_ = false;               // FinishStream was called: no more bytes will come
 };
 
 }  // namespace rlbridge::wire

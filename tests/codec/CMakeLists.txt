@@ -1,0 +1,4 @@
+# codec tests: one rlbridge_add_test per binary.
+rlbridge_add_test(wire_unit_tests
+  SOURCES wire_layout_test.cc wire_frame_decoder_test.cc wire_parse_test.cc
+  LIBS rlbridge_codec LABELS unit)
