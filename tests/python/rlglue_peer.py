@@ -5,7 +5,8 @@ Written from ../shared/reference/PROTOCOL.md, not from rlbridge's C++ code, so t
 tests compare two readings of the protocol instead of one reading with itself.
 
 Usage:
-  rlglue_peer.py agent       [--kind random|tabular-q] [--seed S] [--alpha A] [--gamma G] [--epsilon E]
+  rlglue_peer.py agent       [--kind random|tabular-q] [--seed S] [--alpha A] [--gamma G]
+                             [--epsilon E] [--q-init Q]
   rlglue_peer.py environment [--length N] [--obs-ints M] [--obs-doubles K] [--obs-chars C]
   rlglue_peer.py experiment  [--episodes E] [--max-steps M] [--script episodes|all] [--term]
 common options: [--host 127.0.0.1] [--port P (default $RLGLUE_PORT or 4096)] [--session NAME]
@@ -616,14 +617,17 @@ class PeerAgent(ComponentRole):
         spec = self.spec
         if spec is None:
             return AbstractType(ints=(self.rng.randint(0, 1),))
-        # Unbounded ranges have no uniform distribution; use the finite end or 0.
-        ints = tuple(self.rng.randint(lo, hi) if lo is not None and hi is not None
-                     else (lo if lo is not None else hi if hi is not None else 0)
-                     for lo, hi in spec.act_ints)
-        doubles = tuple(self.rng.uniform(lo, hi) if lo is not None and hi is not None else 0.0
-                        for lo, hi in spec.act_doubles)
+        ints = tuple(self._pick(lo, hi, self.rng.randint, 0) for lo, hi in spec.act_ints)
+        doubles = tuple(self._pick(lo, hi, self.rng.uniform, 0.0) for lo, hi in spec.act_doubles)
         chars = bytes(self.rng.randint(ord("a"), ord("z")) for _ in range(spec.act_chars))
         return AbstractType(ints, doubles, chars)
+
+    @staticmethod
+    def _pick(lo, hi, draw: Callable, default):
+        # An unbounded range has no uniform distribution: take its finite end, else the default.
+        if lo is not None and hi is not None:
+            return draw(lo, hi)
+        return lo if lo is not None else hi if hi is not None else default
 
     def _choose(self, state: int) -> int:
         if self.rng.random() < self.epsilon:
@@ -674,10 +678,6 @@ class PeerAgent(ComponentRole):
 # ----------------------------------------------------------------------------------------------
 # Experiment
 
-class ReplyMismatch(ProtocolError):
-    pass
-
-
 class ExperimentClient:
     """The experiment side: one method per command in PROTOCOL.md §5, each one request/reply."""
 
@@ -688,7 +688,7 @@ class ExperimentClient:
         self.conn.send_frame(code, encode_payload(EXPERIMENT_REQUESTS[code], args))
         reply_code, payload = self.conn.recv_frame()
         if reply_code != code:
-            raise ReplyMismatch(f"experiment: core answered {code_name(code)} with "
+            raise ProtocolError(f"experiment: core answered {code_name(code)} with "
                                 f"{code_name(reply_code)} (not synched with the core)")
         return decode_payload(EXPERIMENT_REPLIES[code], payload, f"reply to {code_name(code)}")
 

@@ -543,7 +543,7 @@ class MiniGlue(threading.Thread):
         conn.send_frame(code, peer.encode_payload(requests[code], args))
         reply_code, payload = conn.recv_frame()
         if reply_code != code:
-            raise AssertionError(f"{code_name(code)} answered with {reply_code}")
+            raise AssertionError(f"{peer.code_name(code)} answered with {reply_code}")
         return peer.decode_payload(replies[code], payload)
 
     def run(self):
@@ -564,8 +564,13 @@ class MiniGlue(threading.Thread):
         exp, agent, env = (roles[k] for k in (peer.K_EXPERIMENT_CONNECTION,
                                                 peer.K_AGENT_CONNECTION,
                                                 peer.K_ENVIRONMENT_CONNECTION))
-        def a(code, *args): return self._call(agent, code, peer.AGENT_REQUESTS, peer.AGENT_REPLIES, *args)
-        def e(code, *args): return self._call(env, code, peer.ENV_REQUESTS, peer.ENV_REPLIES, *args)
+
+        def a(code, *args):
+            return self._call(agent, code, peer.AGENT_REQUESTS, peer.AGENT_REPLIES, *args)
+
+        def e(code, *args):
+            return self._call(env, code, peer.ENV_REQUESTS, peer.ENV_REPLIES, *args)
+
         state = {"total": 0.0, "steps": 0, "episodes": 0, "action": peer.EMPTY_ADT}
 
         def start():
@@ -604,13 +609,18 @@ class MiniGlue(threading.Thread):
             state.update(total=0.0, steps=0, episodes=0)
             return (spec,)
 
+        def cleanup():
+            e(peer.K_ENV_CLEANUP)
+            a(peer.K_AGENT_CLEANUP)
+            return ()
+
         def env_start():
             state["total"], state["steps"] = 0.0, 1
             return e(peer.K_ENV_START)
 
         commands = {
             peer.K_RL_INIT: init, peer.K_RL_START: start, peer.K_RL_STEP: step,
-            peer.K_RL_CLEANUP: lambda: (e(peer.K_ENV_CLEANUP), a(peer.K_AGENT_CLEANUP)) and (),
+            peer.K_RL_CLEANUP: cleanup,
             peer.K_RL_RETURN: lambda: (state["total"],),
             peer.K_RL_NUM_STEPS: lambda: (state["steps"],),
             peer.K_RL_NUM_EPISODES: lambda: (state["episodes"],),
@@ -639,10 +649,6 @@ class MiniGlue(threading.Thread):
                 raise AssertionError("kRLTerm not answered with 35,0")
         for conn in roles.values():
             conn.close()
-
-
-def code_name(code: int) -> str:
-    return peer.code_name(code)
 
 
 class EndToEndTest(unittest.TestCase):
