@@ -2,3 +2,7 @@
 rlbridge_add_test(wire_unit_tests
   SOURCES wire_layout_test.cc wire_frame_decoder_test.cc wire_parse_test.cc
   LIBS rlbridge_codec LABELS unit)
+
+rlbridge_add_test(taskspec_test
+  SOURCES taskspec_parse_test.cc taskspec_emit_test.cc taskspec_reference_cases_test.cc
+  LIBS rlbridge_codec nlohmann_json::nlohmann_json LABELS unit)
