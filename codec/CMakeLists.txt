@@ -5,6 +5,10 @@ add_library(rlbridge_codec
   wire/frame_decoder.cc
   wire/parse.cc
   wire/encoder.cc
+  wire/stream.cc
+  wire/format.cc
+  wire/transcript.cc
+  wire/transcript_replay.cc
   taskspec/taskspec.cc
 )
 target_compile_features(rlbridge_codec PUBLIC cxx_std_20)

@@ -2,5 +2,8 @@
 # Each subcommand is one file in cli/ that registers itself (see cli/command.h).
 add_executable(rlbridge
   cli/main.cc
+  cli/decode_command.cc
 )
 target_link_libraries(rlbridge PRIVATE rlbridge_codec CLI11::CLI11 spdlog::spdlog Threads::Threads)
+# `rlbridge decode` falls back to a transcript in the shared reference folder.
+target_compile_definitions(rlbridge PRIVATE RLBRIDGE_SHARED_DIR="${RLBRIDGE_SHARED_DIR}")

@@ -20,9 +20,15 @@ std::string_view ErrorKindName(ErrorKind kind) {
 }
 
 std::string Error::Describe() const {
-  // A stream cut inside the 8-byte header has no code to name (code stays 0).
-  std::string line = (kind == ErrorKind::kTruncatedStream && code == 0) ? std::string("frame header")
-                                                                         : DescribeCode(code);
+  std::string line;
+  if (kind == ErrorKind::kUnknownConnectionType) {
+    // A handshake's code is a connection type; naming it as a message code would mislead.
+    line = "connection type " + std::to_string(code);
+  } else if (kind == ErrorKind::kTruncatedStream && code == 0) {
+    line = "frame header";  // the stream ended inside the 8-byte header: there is no code
+  } else {
+    line = DescribeCode(code);
+  }
   line.append(": ").append(field.empty() ? "frame" : field);
   line.append(" at byte ").append(std::to_string(offset));
   if (!detail.empty()) line.append(": ").append(detail);
