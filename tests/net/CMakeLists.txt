@@ -2,3 +2,31 @@
 rlbridge_add_test(relay_unit_tests
   SOURCES relay_test.cc
   LIBS rlbridge_relay LABELS unit)
+
+# Tests of the `rlbridge core` binary over loopback (conformance to the reference traces, faults,
+# concurrent sessions): they start the real binary with --port 0.
+add_library(rlbridge_net_test_support STATIC
+  support/child_process.cc
+  support/core_process.cc
+  support/raw_connection.cc
+  support/scripted_peer.cc
+  support/deterministic_components.cc
+  support/client_session.cc
+  support/trace_replay.cc
+)
+target_link_libraries(rlbridge_net_test_support PUBLIC rlbridge_client nlohmann_json::nlohmann_json)
+target_compile_definitions(rlbridge_net_test_support PUBLIC
+  RLBRIDGE_BINARY="$<TARGET_FILE:rlbridge>" RLBRIDGE_SHARED_DIR="${RLBRIDGE_SHARED_DIR}")
+add_executable(rlbridge_test_peer support/test_peer_main.cc)
+target_link_libraries(rlbridge_test_peer PRIVATE rlbridge_net_test_support)
+
+rlbridge_add_test(net_conformance_tests SOURCES conformance_test.cc
+  LIBS rlbridge_net_test_support LABELS net)
+rlbridge_add_test(net_fault_tests SOURCES fault_test.cc
+  LIBS rlbridge_net_test_support LABELS net)
+target_compile_definitions(net_fault_tests PRIVATE RLBRIDGE_TEST_PEER="$<TARGET_FILE:rlbridge_test_peer>")
+rlbridge_add_test(net_sessions_tests SOURCES sessions_test.cc
+  LIBS rlbridge_net_test_support LABELS net)
+foreach(t net_conformance_tests net_fault_tests net_sessions_tests)
+  add_dependencies(${t} rlbridge rlbridge_test_peer)
+endforeach()

@@ -1,0 +1,151 @@
+// Several sessions through one `rlbridge core` at once must each produce exactly what they
+// produce alone: no reply crosses sessions, no session waits on another's episode.
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "codec/client/agent_client.h"
+#include "codec/client/environment_client.h"
+#include "codec/client/experiment.h"
+#include "tests/net/support/client_session.h"
+#include "tests/net/support/core_process.h"
+
+namespace rlbridge::testing {
+namespace {
+
+// Distinct salts and shapes, so a reply delivered to the wrong session changes the results.
+std::vector<SessionPlan> DistinctPlans(int count, bool named) {
+  std::vector<SessionPlan> plans;
+  for (int i = 0; i < count; ++i) {
+    plans.push_back({.session = named ? "s" + std::to_string(i) : "",
+                     .shape = {.observation_ints = 5 + i, .observation_doubles = 5, .episode_length = 6 + 3 * i, .salt = 100 * i},
+                     .episodes = 4,
+                     .pause_at_step = 0});
+  }
+  return plans;
+}
+
+std::vector<SessionResults> SoloRuns(std::uint16_t port, const std::vector<SessionPlan>& plans) {
+  std::vector<SessionResults> results;
+  for (const SessionPlan& plan : plans) results.push_back(RunSession(port, plan));
+  return results;
+}
+
+void ExpectConcurrentRunsMatchSolo(std::uint16_t port, const std::vector<SessionPlan>& plans) {
+  const std::vector<SessionResults> solo = SoloRuns(port, plans);
+  std::vector<std::unique_ptr<ClientSession>> sessions;
+  for (const SessionPlan& plan : plans) sessions.push_back(std::make_unique<ClientSession>(port, plan));
+  for (std::size_t i = 0; i < plans.size(); ++i) {
+    const SessionResults together = sessions[i]->Wait();
+    EXPECT_EQ(sessions[i]->error(), "") << "session " << i;
+    EXPECT_EQ(together, solo[i]) << "session " << i << " together: " << Describe(together) << "\nalone: " << Describe(solo[i]);
+  }
+}
+
+TEST(CoreSessions, FourConcurrentNamedSessionsEachMatchTheirSoloRun) {
+  CoreProcess core;
+  ExpectConcurrentRunsMatchSolo(core.port(), DistinctPlans(4, /*named=*/true));
+  EXPECT_TRUE(core.Running());
+}
+
+TEST(CoreSessions, UnnamedSessionsGroupedByArrivalEachMatchTheirSoloRun) {
+  CoreProcess core;
+  ExpectConcurrentRunsMatchSolo(core.port(), DistinctPlans(3, /*named=*/false));
+  EXPECT_TRUE(core.Running());
+}
+
+TEST(CoreSessions, LargeObservationSessionDoesNotDisturbSmallOnes) {
+  CoreProcess core;
+  std::vector<SessionPlan> plans = DistinctPlans(3, /*named=*/true);
+  plans[0].shape.observation_ints = 50'000;
+  plans[0].shape.observation_doubles = 50'000;
+  ExpectConcurrentRunsMatchSolo(core.port(), plans);
+}
+
+// One thread alternates RL_step between sessions, so their requests interleave step by step.
+struct SteppedSession {
+  explicit SteppedSession(std::uint16_t port, const SessionPlan& plan)
+      : environment(plan.shape), options(TestConnectionOptions(port, plan.session)), experiment(options) {
+    env_thread = std::thread([this] { Guard(env_error, [&] { client::RunEnvironment(environment, options); }); });
+    agent_thread = std::thread([this] { Guard(agent_error, [&] { client::RunAgent(agent, options); }); });
+  }
+  ~SteppedSession() {
+    experiment.Close();
+    env_thread.join();
+    agent_thread.join();
+  }
+  template <class F>
+  static void Guard(std::string& error, F f) {
+    try {
+      f();
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+  }
+  // One RL_step (an RL_start first, and after every terminal); appends what it saw to `log`.
+  void Advance() {
+    if (!in_episode) {
+      const client::StartResult start = experiment.Start();
+      log.push_back(start.observation.ints.at(0));
+      in_episode = true;
+      return;
+    }
+    const client::StepResult step = experiment.Step();
+    log.push_back(step.observation.ints.at(0));
+    log.push_back(static_cast<std::int64_t>(step.reward * 2));
+    log.push_back(step.action.ints.at(0));
+    if (step.terminal == 1) {
+      log.push_back(experiment.NumSteps());
+      in_episode = false;
+    }
+  }
+
+  CountingEnvironment environment;
+  ParityAgent agent;
+  client::ConnectionOptions options;
+  client::Experiment experiment;
+  std::thread env_thread, agent_thread;
+  std::string env_error, agent_error;
+  std::vector<std::int64_t> log;
+  bool in_episode = false;
+};
+
+std::vector<std::int64_t> StepAlone(std::uint16_t port, const SessionPlan& plan, int advances) {
+  SteppedSession session(port, plan);
+  session.experiment.Init();
+  for (int i = 0; i < advances; ++i) session.Advance();
+  return session.log;
+}
+
+TEST(CoreSessions, InterleavedStepsAcrossSessionsMatchEachSessionAlone) {
+  CoreProcess core;
+  const std::vector<SessionPlan> plans = DistinctPlans(3, /*named=*/true);
+  constexpr int kAdvances = 60;
+  std::vector<std::vector<std::int64_t>> alone;
+  for (const SessionPlan& plan : plans) alone.push_back(StepAlone(core.port(), plan, kAdvances));
+
+  std::vector<std::unique_ptr<SteppedSession>> sessions;
+  for (const SessionPlan& plan : plans) sessions.push_back(std::make_unique<SteppedSession>(core.port(), plan));
+  for (auto& session : sessions) session->experiment.Init();
+  for (int i = 0; i < kAdvances; ++i) {
+    for (auto& session : sessions) session->Advance();
+  }
+  for (std::size_t i = 0; i < sessions.size(); ++i) EXPECT_EQ(sessions[i]->log, alone[i]) << "session " << i;
+  sessions.clear();  // closes the experiments: every agent and environment thread must end cleanly
+}
+
+TEST(CoreSessions, CoreWithASessionLimitExitsCleanlyAfterIt) {
+  CoreProcess core({"--sessions", "2"});
+  const std::vector<SessionPlan> plans = DistinctPlans(2, /*named=*/true);
+  RunSession(core.port(), plans[0]);
+  RunSession(core.port(), plans[1]);
+  const std::optional<int> status = core.process().WaitForExit(kEventDeadline);
+  ASSERT_TRUE(status.has_value()) << "the core was still running after its 2 sessions";
+  EXPECT_EQ(DescribeWaitStatus(*status), "exited with status 0");
+}
+
+}  // namespace
+}  // namespace rlbridge::testing

@@ -1,0 +1,123 @@
+#include "tests/net/support/child_process.h"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+#include <thread>
+
+extern char** environ;
+
+namespace rlbridge::testing {
+
+using Clock = std::chrono::steady_clock;
+
+ChildProcess::ChildProcess(const std::vector<std::string>& argv) {
+  int pipe_fds[2];
+  if (::pipe2(pipe_fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("pipe2: ") + std::strerror(errno));
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, pipe_fds[1], STDOUT_FILENO);
+  std::vector<char*> args;
+  for (const std::string& arg : argv) args.push_back(const_cast<char*>(arg.c_str()));
+  args.push_back(nullptr);
+  const int error = ::posix_spawn(&pid_, args[0], &actions, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(pipe_fds[1]);
+  if (error != 0) {
+    ::close(pipe_fds[0]);
+    throw std::runtime_error("cannot start " + argv[0] + ": " + std::strerror(error));
+  }
+  stdout_fd_ = pipe_fds[0];
+}
+
+ChildProcess::~ChildProcess() {
+  if (Running()) {
+    ::kill(pid_, SIGKILL);
+    int status = 0;
+    ::waitpid(pid_, &status, 0);
+  }
+  if (forwarder_.joinable()) forwarder_.join();  // the pipe is at EOF once the child is gone
+  if (stdout_fd_ >= 0) ::close(stdout_fd_);
+}
+
+void ChildProcess::ForwardStdoutToStderr() {
+  forwarder_ = std::thread([fd = stdout_fd_, pending = std::move(pending_)] {
+    if (!pending.empty()) (void)!::write(STDERR_FILENO, pending.data(), pending.size());
+    char chunk[4096];
+    for (ssize_t n; (n = ::read(fd, chunk, sizeof chunk)) > 0;) (void)!::write(STDERR_FILENO, chunk, static_cast<std::size_t>(n));
+  });
+}
+
+std::optional<std::string> ChildProcess::ReadLine(std::chrono::milliseconds deadline) {
+  const auto give_up_at = Clock::now() + deadline;
+  for (;;) {
+    if (auto newline = pending_.find('\n'); newline != std::string::npos) {
+      std::string line = pending_.substr(0, newline);
+      pending_.erase(0, newline + 1);
+      return line;
+    }
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(give_up_at - Clock::now());
+    if (left.count() <= 0) return std::nullopt;
+    pollfd descriptor{.fd = stdout_fd_, .events = POLLIN, .revents = 0};
+    if (::poll(&descriptor, 1, static_cast<int>(left.count())) <= 0) continue;
+    char chunk[4096];
+    const ssize_t n = ::read(stdout_fd_, chunk, sizeof chunk);
+    if (n <= 0) return std::nullopt;  // the child closed stdout (exited)
+    pending_.append(chunk, static_cast<std::size_t>(n));
+  }
+}
+
+std::optional<std::string> ChildProcess::WaitForLineStartingWith(const std::string& prefix,
+                                                                 std::chrono::milliseconds deadline) {
+  const auto give_up_at = Clock::now() + deadline;
+  for (;;) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(give_up_at - Clock::now());
+    if (left.count() <= 0) return std::nullopt;
+    auto line = ReadLine(left);
+    if (!line) return std::nullopt;
+    if (line->rfind(prefix, 0) == 0) return line->substr(prefix.size());
+  }
+}
+
+void ChildProcess::Signal(int signal_number) const { ::kill(pid_, signal_number); }
+
+std::optional<int> ChildProcess::WaitForExit(std::chrono::milliseconds deadline) {
+  if (exit_status_) return exit_status_;
+  const auto give_up_at = Clock::now() + deadline;
+  // Polling waitpid is the portable bounded wait for a child (no pidfd_open in older libcs); the
+  // interval only bounds how late we notice, it is not part of any assertion.
+  for (;;) {
+    int status = 0;
+    if (::waitpid(pid_, &status, WNOHANG) == pid_) {
+      exit_status_ = status;
+      return exit_status_;
+    }
+    if (Clock::now() >= give_up_at) return std::nullopt;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+}
+
+bool ChildProcess::Running() {
+  if (pid_ <= 0 || exit_status_) return false;
+  int status = 0;
+  if (::waitpid(pid_, &status, WNOHANG) == pid_) {
+    exit_status_ = status;
+    return false;
+  }
+  return true;
+}
+
+std::string DescribeWaitStatus(int status) {
+  if (WIFEXITED(status)) return "exited with status " + std::to_string(WEXITSTATUS(status));
+  if (WIFSIGNALED(status)) return "killed by signal " + std::to_string(WTERMSIG(status));
+  return "stopped (status " + std::to_string(status) + ")";
+}
+
+}  // namespace rlbridge::testing

@@ -1,0 +1,40 @@
+#include "tests/net/support/core_process.h"
+
+#include <chrono>
+#include <stdexcept>
+
+namespace rlbridge::testing {
+
+namespace {
+
+std::vector<std::string> CoreCommand(const std::vector<std::string>& extra_arguments) {
+  std::vector<std::string> argv{RlbridgeBinary(), "core", "--port", "0"};
+  argv.insert(argv.end(), extra_arguments.begin(), extra_arguments.end());
+  return argv;
+}
+
+}  // namespace
+
+const char* RlbridgeBinary() {
+#ifdef RLBRIDGE_BINARY
+  return RLBRIDGE_BINARY;
+#else
+#error "tests of the core need RLBRIDGE_BINARY, the path of the built rlbridge"
+#endif
+}
+
+CoreProcess::CoreProcess(const std::vector<std::string>& extra_arguments) : process_(CoreCommand(extra_arguments)) {
+  constexpr auto kStartupDeadline = std::chrono::seconds(20);
+  const std::string ready = "RL-Glue is listening for connections on port=";
+  auto port_text = process_.WaitForLineStartingWith(ready, kStartupDeadline);
+  if (!port_text) {
+    throw std::runtime_error(std::string(RlbridgeBinary()) + " core --port 0 did not print '" + ready +
+                             "N' within 20 s" + (process_.Running() ? "" : " (it exited)"));
+  }
+  const unsigned long port = std::stoul(*port_text);
+  if (port == 0 || port > 65535) throw std::runtime_error("core printed an invalid port: " + *port_text);
+  port_ = static_cast<std::uint16_t>(port);
+  process_.ForwardStdoutToStderr();
+}
+
+}  // namespace rlbridge::testing
