@@ -1,1 +1,8 @@
-# agents/: see README.md for what this layer holds.
+# agents/: one component per file pair, knowing only core/.
+# An OBJECT library, so every object file (and the registration at its bottom) reaches the program
+# that links it; a static archive would let the linker drop components nothing references by name.
+add_library(rlbridge_agents OBJECT
+  q_learning.cc
+  random_agent.cc
+)
+target_link_libraries(rlbridge_agents PUBLIC rlbridge_core)

@@ -37,8 +37,8 @@ class Component : public Parametrized {
     if (!rng_) throw std::logic_error("component drew a random number before the experiment bound its stream");
     return *rng_;
   }
-  // Publish named values here in the constructor, e.g. Reported().Publish("td", "last TD error", &td_).
-  ReportedValues& Reported() { return reported_; }
+  // Publish named values in the constructor: MutableReported().Publish("td", "last TD error", &td_).
+  ReportedValues& MutableReported() { return reported_; }
 
  private:
   Rng* rng_ = nullptr;

@@ -43,9 +43,9 @@ struct ExperimentConfig {
   // Every component's stream is derived from this and its stream name (core/rng.h).
   std::uint64_t seed = 0;
   // "path" -> "value", applied in order before the first run (as SetParameter would).
-  std::vector<std::pair<std::string, std::string>> parameters;
+  std::vector<std::pair<std::string, std::string>> parameters = {};
   // Replaces the seeded streams, e.g. with a scripted sequence in tests. Empty = SeededRngFactory(seed).
-  RngFactory rng_factory;
+  RngFactory rng_factory = nullptr;
 };
 
 struct RunResult {

@@ -108,10 +108,11 @@ struct Sample {
 // What is known about one dimension; every field may be unknown.
 template <class T>
 struct DimensionDescription {
-  std::optional<T> min;
-  std::optional<T> max;
-  std::optional<double> average;
-  std::optional<double> standard_deviation;
+  // Default member initialisers let `{.min = 0, .max = 3}` leave the rest unknown without warnings.
+  std::optional<T> min = std::nullopt;
+  std::optional<T> max = std::nullopt;
+  std::optional<double> average = std::nullopt;
+  std::optional<double> standard_deviation = std::nullopt;
 };
 
 template <class T>

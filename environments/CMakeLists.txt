@@ -1,1 +1,7 @@
-# environments/: see README.md for what this layer holds.
+# environments/: one component per file pair, knowing only core/.
+# An OBJECT library, so every object file (and the registration at its bottom) reaches the program
+# that links it; a static archive would let the linker drop components nothing references by name.
+add_library(rlbridge_environments OBJECT
+  grid.cc
+)
+target_link_libraries(rlbridge_environments PUBLIC rlbridge_core)

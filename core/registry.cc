@@ -1,0 +1,99 @@
+#include "core/registry.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace rlbridge {
+
+namespace {
+const char* KindName(ComponentKind kind) { return kind == ComponentKind::kAgent ? "agent" : "environment"; }
+
+int Order(ProblemType type) {
+  return (type.state == ElementType::kDouble ? 2 : 0) + (type.action == ElementType::kDouble ? 1 : 0);
+}
+}  // namespace
+
+Registry& Registry::Instance() {
+  // Function-local so registrations from any translation unit's static initialisers find it built.
+  static Registry registry;
+  return registry;
+}
+
+bool Registry::Add(ComponentKind kind, std::string name, std::string description, ProblemType problem_type,
+                   std::type_index type, Factory make) {
+  if (FindEntry(kind, name, problem_type))
+    throw std::logic_error(std::string(KindName(kind)) + " '" + name + "' registered twice for " + problem_type.Name());
+  entries_.push_back({{kind, std::move(name), std::move(description), problem_type}, type, make});
+  return true;
+}
+
+std::vector<ComponentInfo> Registry::List(ComponentKind kind, std::optional<ProblemType> problem_type) const {
+  std::vector<ComponentInfo> infos;
+  for (const Entry& entry : entries_)
+    if (entry.info.kind == kind && (!problem_type || entry.info.problem_type == *problem_type))
+      infos.push_back(entry.info);
+  std::sort(infos.begin(), infos.end(), [](const ComponentInfo& a, const ComponentInfo& b) {
+    return Order(a.problem_type) != Order(b.problem_type) ? Order(a.problem_type) < Order(b.problem_type)
+                                                          : a.name < b.name;
+  });
+  return infos;
+}
+
+std::vector<ComponentInfo> Registry::Agents(std::optional<ProblemType> problem_type) const {
+  return List(ComponentKind::kAgent, problem_type);
+}
+
+std::vector<ComponentInfo> Registry::Environments(std::optional<ProblemType> problem_type) const {
+  return List(ComponentKind::kEnvironment, problem_type);
+}
+
+std::vector<ComponentInfo> Registry::Find(ComponentKind kind, std::string_view name) const {
+  std::vector<ComponentInfo> found;
+  for (const ComponentInfo& info : List(kind, std::nullopt))
+    if (info.name == name) found.push_back(info);
+  return found;
+}
+
+const Registry::Entry* Registry::FindEntry(ComponentKind kind, std::string_view name, ProblemType problem_type) const {
+  for (const Entry& entry : entries_)
+    if (entry.info.kind == kind && entry.info.name == name && entry.info.problem_type == problem_type) return &entry;
+  return nullptr;
+}
+
+std::unique_ptr<Component> Registry::Make(ComponentKind kind, std::string_view name, ProblemType problem_type) const {
+  if (const Entry* entry = FindEntry(kind, name, problem_type)) return entry->make();
+  std::vector<std::string> names;
+  for (const ComponentInfo& info : List(kind, problem_type)) names.push_back(info.name);
+  std::string message = std::string("no ") + KindName(kind) + " '" + std::string(name) + "' for " + problem_type.Name();
+  if (auto closest = ClosestName(name, names)) message += "; did you mean '" + *closest + "'?";
+  std::string list;
+  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+  throw std::invalid_argument(message + " (" + (list.empty() ? std::string("none registered") : list) + ")");
+}
+
+std::vector<ParameterInfo> Registry::ParametersOf(ComponentKind kind, std::string_view name,
+                                                  ProblemType problem_type) const {
+  return Make(kind, name, problem_type)->Parameters().Describe();
+}
+
+const ComponentInfo* Registry::FindByClass(const Component& component) const {
+  const std::type_index type = typeid(component);
+  for (const Entry& entry : entries_)
+    if (entry.type == type) return &entry.info;
+  return nullptr;
+}
+
+std::unique_ptr<Component> Registry::FreshCopyOf(const Component& component) const {
+  const std::type_index type = typeid(component);
+  for (const Entry& entry : entries_) {
+    if (entry.type != type) continue;
+    std::unique_ptr<Component> copy = entry.make();
+    copy->Parameters().CopyValuesFrom(component.Parameters());
+    copy->ParametersChanged();
+    return copy;
+  }
+  throw std::logic_error(std::string("cannot copy an unregistered component class (") + type.name() +
+                         "); register it or override Clone()");
+}
+
+}  // namespace rlbridge
