@@ -2,7 +2,7 @@
 // (flags win). The config file's schema:
 //
 //   {
-//     "env":   {"name": "grid", "grid_type": "CichoszPhd"},   // or just "env": "grid"
+//     "env":   {"name": "grid", "grid_type": "cichosz-phd"},   // or just "env": "grid"
 //     "agent": {"name": "q-learning", "epsilon": 0.05},      // or just "agent": "q-learning"
 //     "experiment": {"episodes": 100, "steps_per_episode": 500, "seed": 7, "runs": 4},
 //     "reports": ["file=returns.csv,every=episode,columns=episode;episode_return"]

@@ -36,21 +36,13 @@ const ReportedValue& Bind(const ColumnSpec& column, const ReportSources& sources
                         " reports no value '" + column.value + "'; valid: " + (valid.empty() ? "none" : valid));
 }
 
-// A value that describes a whole episode is sampled when the episode ends, so that
-// `episode_return:mean` over every=10-episodes is the mean of ten returns; every other value is
-// sampled after each step. ReportedValue does not carry this yet (see .notes-for-core.md), so the
-// experiment's per-episode values are named here.
-bool DescribesWholeEpisode(const ColumnSpec& column) {
-  return column.source == ReportSource::kExperiment &&
-         (column.value == "episode" || column.value == "episode_length" || column.value == "episode_return");
-}
-
 }  // namespace
 
 CsvReport::CsvReport(const ReportSpec& spec, const ReportSources& sources, std::filesystem::path path)
     : path_(std::move(path)), trigger_(spec.trigger) {
   for (const ColumnSpec& column : spec.columns) {
-    columns_.push_back({&Bind(column, sources), column.accumulator, DescribesWholeEpisode(column), {}});
+    const ReportedValue& value = Bind(column, sources);
+    columns_.push_back({&value, column.accumulator, value.cadence == ValueCadence::kEpisode, {}});
     header_ += (header_.empty() ? "" : ",") + column.Header();
   }
   file_.open(path_, std::ios::out | std::ios::trunc | std::ios::binary);

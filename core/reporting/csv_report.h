@@ -45,7 +45,9 @@ class CsvReport final : public ExperimentObserver {
   struct Column {
     const ReportedValue* value;
     Accumulator accumulator;
-    bool sampled_at_episode_end;  // else sampled after every step
+    // A per-episode value is sampled when the episode ends, so `episode_return:mean` over
+    // every=10-episodes is the mean of ten returns; a per-step value after every step.
+    bool sampled_at_episode_end;
     SampleWindow window;
   };
 

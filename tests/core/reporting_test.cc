@@ -206,8 +206,8 @@ TEST(ReportSpec, ErrorsNameTheItemAndListWhatIsValid) {
 class ScriptedSources {
  public:
   ScriptedSources() {
-    experiment.Publish("episode", "", [this] { return std::optional(double(episode)); });
-    experiment.Publish("episode_return", "", [this] { return episode_return; });
+    experiment.Publish("episode", "", [this] { return std::optional(double(episode)); }, ValueCadence::kEpisode);
+    experiment.Publish("episode_return", "", [this] { return episode_return; }, ValueCadence::kEpisode);
     experiment.Publish("reward", "", [this] { return reward; });
     agent.Publish("td_error", "", [this] { return td_error; });
   }
