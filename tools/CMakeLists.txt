@@ -3,10 +3,18 @@
 add_executable(rlbridge
   cli/main.cc
   cli/decode_command.cc
+  cli/list_command.cc
+  cli/parameter_flags.cc
+  cli/progress.cc
+  cli/run_command.cc
+  cli/stop_signals.cc
 )
 target_link_libraries(rlbridge PRIVATE rlbridge_codec CLI11::CLI11 spdlog::spdlog Threads::Threads)
 # `rlbridge decode` falls back to a transcript in the shared reference folder.
 target_compile_definitions(rlbridge PRIVATE RLBRIDGE_SHARED_DIR="${RLBRIDGE_SHARED_DIR}")
+# `rlbridge run` and `rlbridge list`: the loop, reports, runs, config files and every component.
+target_link_libraries(rlbridge PRIVATE rlbridge_runs rlbridge_config rlbridge_reporting rlbridge_agents
+                                       rlbridge_environments rlbridge_core)
 # `rlbridge bench`: the loopback floor and steps/s through the core, with codec/client peers.
 target_sources(rlbridge PRIVATE cli/bench_command.cc cli/bench_loopback.cc cli/bench_session.cc)
 target_link_libraries(rlbridge PRIVATE rlbridge_client)

@@ -1,0 +1,100 @@
+// `rlbridge list`: every agent and environment by problem type, with its parameters (type, default,
+// bounds, description) and the values it reports; then the experiment's own parameters and values.
+#include <algorithm>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "core/experiment_runner.h"
+#include "core/registry.h"
+#include "tools/cli/command.h"
+
+namespace rlbridge::cli {
+namespace {
+
+void PrintParameters(const std::vector<ParameterInfo>& parameters, const std::string& indent) {
+  if (parameters.empty()) {
+    std::cout << indent << "parameters: none\n";
+    return;
+  }
+  std::cout << indent << "parameters:\n";
+  std::size_t width = 0;
+  for (const auto& p : parameters) width = std::max(width, p.path.size());
+  for (const auto& p : parameters) {
+    std::cout << indent << "  " << p.path << std::string(width - p.path.size(), ' ') << "  " << p.type
+              << ", default " << p.default_value << ", in " << p.domain << ": " << p.description;
+    if (p.changeable == Changeable::kBeforeStart) std::cout << " (before the run only)";
+    std::cout << "\n";
+  }
+}
+
+void PrintReportedValues(const ReportedValues& values, const std::string& source, const std::string& indent) {
+  if (values.All().empty()) {
+    std::cout << indent << "reported values: none\n";
+    return;
+  }
+  std::cout << indent << "reported values (report columns " << source << ".NAME):\n";
+  for (const auto& value : values.All())
+    std::cout << indent << "  " << value.name << ": " << value.description
+              << (value.cadence == ValueCadence::kEpisode ? " (once per episode)" : "") << "\n";
+}
+
+void PrintComponents(ComponentKind kind, ProblemType type) {
+  const Registry& registry = Registry::Instance();
+  const bool agents = kind == ComponentKind::kAgent;
+  const auto infos = agents ? registry.Agents(type) : registry.Environments(type);
+  std::cout << "  " << (agents ? "agents" : "environments") << (infos.empty() ? ": none\n" : ":\n");
+  for (const ComponentInfo& info : infos) {
+    std::cout << "    " << info.name << ": " << info.description << "\n";
+    PrintParameters(registry.ParametersOf(kind, info.name, type), "      ");
+    PrintReportedValues(registry.Make(kind, info.name, type)->Reported(), agents ? "agent" : "env", "      ");
+  }
+}
+
+// The experiment's parameters and values are the same for every problem type; an experiment of
+// any pair that fits shows them.
+void PrintExperiment() {
+  const Registry& registry = Registry::Instance();
+  for (const ComponentInfo& environment : registry.Environments()) {
+    const auto agents = registry.Agents(environment.problem_type);
+    if (agents.empty()) continue;
+    const auto experiment = MakeExperiment(agents.front().name, environment.name);
+    std::vector<ParameterInfo> own;
+    for (auto& p : experiment->Parameters())
+      if (p.path.starts_with("experiment.")) own.push_back(std::move(p));
+    std::cout << "experiment (every problem type):\n";
+    PrintParameters(own, "  ");
+    PrintReportedValues(*experiment->Source("experiment"), "experiment", "  ");
+    return;
+  }
+}
+
+int List() {
+  std::vector<ProblemType> types;
+  for (const auto& info : Registry::Instance().Environments())
+    if (std::find(types.begin(), types.end(), info.problem_type) == types.end()) types.push_back(info.problem_type);
+  for (const auto& info : Registry::Instance().Agents())
+    if (std::find(types.begin(), types.end(), info.problem_type) == types.end()) types.push_back(info.problem_type);
+  for (const ProblemType& type : types) {
+    std::cout << type.Name() << ":\n";
+    PrintComponents(ComponentKind::kEnvironment, type);
+    PrintComponents(ComponentKind::kAgent, type);
+    std::cout << "\n";
+  }
+  PrintExperiment();
+  return 0;
+}
+
+void AddListCommand(CLI::App& root, int& exit_code) {
+  CLI::App* command =
+      root.add_subcommand("list", "list agents and environments by problem type, with parameters and reported values");
+  command->callback([&exit_code] { exit_code = List(); });
+}
+
+}  // namespace
+}  // namespace rlbridge::cli
+
+RLBRIDGE_COMMAND(rlbridge::cli::AddListCommand);

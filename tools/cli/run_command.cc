@@ -1,0 +1,179 @@
+// `rlbridge run`: one agent on one environment, once or as several seeded runs, writing reports.
+// The command only gathers settings (flags over an optional config file) and prints; the runs,
+// reports and aggregates are core/runs and core/reporting.
+#include <csignal>
+#include <cstdint>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include "core/config/run_settings.h"
+#include "core/parameter.h"
+#include "core/reporting/report_spec.h"
+#include "core/runs/run_series.h"
+#include "tools/cli/command.h"
+#include "tools/cli/parameter_flags.h"
+#include "tools/cli/progress.h"
+#include "tools/cli/stop_signals.h"
+
+namespace rlbridge::cli {
+namespace {
+
+constexpr int kExitBadInput = 2;
+constexpr int kExitRunFailed = 1;
+
+constexpr const char* kRunFooter = R"(Parameters: --agent.NAME VALUE, --env.NAME VALUE, --experiment.NAME VALUE (or NAME=VALUE),
+  or --param PATH=VALUE; `rlbridge list` shows every parameter with its default and bounds.
+  --episodes, --max-steps and --total-steps set experiment.episodes, .steps_per_episode, .total_steps.
+
+Reports (--report, repeatable; default: file=episodes.csv,every=episode,columns=episode;episode_length;episode_return):
+  spec     := item ("," item)*               file=PATH is required, the rest optional
+  item     := file=PATH | every=TRIGGER | columns=COLUMN(;COLUMN)*
+  TRIGGER  := episode | N-episodes | step | N-steps | experiment    (default: episode)
+  COLUMN   := [SOURCE.]VALUE[:ACCUMULATOR]     SOURCE: experiment (default), agent, env
+  ACCUMULATOR := current (default) | mean | sum | min | max | count   (over the samples since the last row)
+  e.g. --report "file=td.csv,every=100-steps,columns=total_steps;reward:mean;agent.td:max"
+  Experiment values: step, episode, total_steps, reward, episode_return, episode_length; agent and env
+  values: see `rlbridge list`. Each row is flushed when written; a row per trigger, plus one at the end
+  for a trailing partial window of steps or whole episodes.
+
+Runs (--runs K): run k uses seed S+k-1 and writes NAME-k.csv for each report NAME.csv, K at a time on
+  min(K, cores) threads; then NAME-aggregate.csv (n, mean, std, ci95 per column, row by row over the
+  runs that have the row; 95 % Student-t interval) and NAME-aggregate.tex (booktabs, mean +- ci95).
+
+Config file (--config FILE, JSON; flags override it, --report replaces its reports):
+  {"env": {"name": "grid", "grid_type": "cichosz-phd"}, "agent": {"name": "q-learning", "epsilon": 0.05},
+   "experiment": {"episodes": 100, "steps_per_episode": 500, "seed": 7, "runs": 4},
+   "reports": ["file=returns.csv,every=episode"]}
+
+Ctrl-C or SIGTERM stops between steps, keeps the rows written so far and exits 130 or 143.
+Exit codes: 0 done, 1 a run failed, 2 bad input.)";
+
+struct RunFlags {
+  std::string config_file;
+  std::string agent;
+  std::string environment;
+  std::optional<std::int64_t> episodes;
+  std::optional<std::int64_t> max_steps;
+  std::optional<std::int64_t> total_steps;
+  std::optional<std::uint64_t> seed;
+  std::optional<int> runs;
+  std::vector<std::string> reports;
+  std::vector<std::string> parameters;
+};
+
+// The flags as settings, in the order they override each other: the shorthands, then --param, then
+// --agent.X style flags.
+RunSettings SettingsFromFlags(const RunFlags& flags, const CLI::App& command) {
+  RunSettings settings;
+  settings.agent = flags.agent;
+  settings.environment = flags.environment;
+  settings.seed = flags.seed;
+  settings.runs = flags.runs;
+  settings.reports = flags.reports;
+  if (flags.episodes) settings.SetParameter("experiment.episodes", std::to_string(*flags.episodes));
+  if (flags.max_steps) settings.SetParameter("experiment.steps_per_episode", std::to_string(*flags.max_steps));
+  if (flags.total_steps) settings.SetParameter("experiment.total_steps", std::to_string(*flags.total_steps));
+  for (const auto& assignment : flags.parameters) {
+    auto [path, value] = ParseParameterAssignment(assignment);
+    settings.SetParameter(std::move(path), std::move(value));
+  }
+  std::vector<std::string> option_names;
+  for (const CLI::Option* option : command.get_options())
+    for (const auto& name : option->get_lnames()) option_names.push_back("--" + name);
+  for (auto& [path, value] : ParseParameterFlags(command.remaining(), option_names))
+    settings.SetParameter(std::move(path), std::move(value));
+  return settings;
+}
+
+std::vector<ReportSpec> ReportSpecs(const RunSettings& settings) {
+  if (settings.reports.empty()) return {DefaultReportSpec()};
+  std::vector<ReportSpec> specs;
+  for (const auto& text : settings.reports) {
+    try {
+      specs.push_back(ParseReportSpec(text));
+    } catch (const ReportSpecError& e) {
+      throw ReportSpecError("--report \"" + text + "\": " + e.what());
+    }
+  }
+  return specs;
+}
+
+SeriesPlan PlanFrom(const RunSettings& settings) {
+  if (settings.agent.empty()) throw std::invalid_argument("no agent: give --agent NAME or \"agent\" in --config");
+  if (settings.environment.empty()) throw std::invalid_argument("no environment: give --env NAME or \"env\" in --config");
+  return {settings.agent,    settings.environment, settings.parameters, settings.seed.value_or(0),
+          settings.runs.value_or(1), 0,               ReportSpecs(settings)};
+}
+
+std::string Joined(const std::vector<std::filesystem::path>& files) {
+  std::string text;
+  for (const auto& file : files) text += (text.empty() ? "" : ", ") + file.string();
+  return text.empty() ? "nothing" : text;
+}
+
+int Run(const RunFlags& flags, const CLI::App& command) {
+  std::optional<RunSeries> series;
+  std::optional<ProgressDisplay> progress;
+  try {
+    RunSettings settings = SettingsFromFlags(flags, command);
+    if (!flags.config_file.empty()) settings = Overlay(ReadRunSettingsFile(flags.config_file), settings);
+    SeriesPlan plan = PlanFrom(settings);
+    progress.emplace(plan.runs);
+    series.emplace(std::move(plan),
+                   [&](int, const ExperimentRunner& experiment) { return progress->ObserverFor(experiment); });
+  } catch (const std::exception& e) {  // unknown names, bad parameters, report specs, config files
+    std::cerr << "rlbridge run: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+
+  InstallStopSignalHandlers();
+  SeriesOutcome outcome;
+  try {
+    outcome = series->Run([] { return ReceivedStopSignal() != 0; });
+  } catch (const std::exception& e) {  // a report that could not be aggregated
+    progress->Finish();
+    std::cerr << "rlbridge run: " << e.what() << "\n";
+    return kExitRunFailed;
+  }
+  progress->Finish();
+
+  if (const int signal_number = ReceivedStopSignal(); signal_number != 0) {
+    std::cerr << "rlbridge run: stopped by " << (signal_number == SIGINT ? "SIGINT" : "SIGTERM")
+              << "; wrote the rows complete so far to " << Joined(outcome.files) << "\n";
+    return 128 + signal_number;
+  }
+  if (const std::string error = outcome.FirstError(); !error.empty()) {
+    std::cerr << "rlbridge run: " << error << "; wrote " << Joined(outcome.files) << "\n";
+    return kExitRunFailed;
+  }
+  spdlog::info("wrote {}", Joined(outcome.files));
+  return 0;
+}
+
+void AddRunCommand(CLI::App& root, int& exit_code) {
+  auto flags = std::make_shared<RunFlags>();
+  CLI::App* command = root.add_subcommand("run", "run an agent on an environment and write reports");
+  command->allow_extras();  // --agent.NAME VALUE and friends (parameter_flags.h)
+  command->footer(kRunFooter);
+  command->add_option("--env", flags->environment, "environment name (`rlbridge list`)");
+  command->add_option("--agent", flags->agent, "agent name (`rlbridge list`)");
+  command->add_option("--episodes", flags->episodes, "episodes per run; 0 = unlimited (experiment.episodes)");
+  command->add_option("--max-steps", flags->max_steps, "step limit per episode; 0 = unlimited");
+  command->add_option("--total-steps", flags->total_steps, "step limit per run; 0 = unlimited");
+  command->add_option("--seed", flags->seed, "master seed (run k uses seed + k - 1; default 0)");
+  command->add_option("--runs", flags->runs, "independent runs of this setting (default 1)")->check(CLI::PositiveNumber);
+  command->add_option("--report", flags->reports, "report spec, repeatable (grammar below)");
+  command->add_option("--config", flags->config_file, "JSON config file (schema below); flags override it");
+  command->add_option("--param", flags->parameters, "parameter PATH=VALUE, repeatable (agent.epsilon=0.2)");
+  command->callback([flags, command, &exit_code] { exit_code = Run(*flags, *command); });
+}
+
+}  // namespace
+}  // namespace rlbridge::cli
+
+RLBRIDGE_COMMAND(rlbridge::cli::AddRunCommand);
