@@ -25,14 +25,14 @@ struct TranscriptRecord {
   int msg = 0;              // frame number within the connection (0 for events)
   double t_rel_s = 0;
   Direction direction = Direction::kClientToCore;
-  std::string role;         // "experiment", "agent", "environment" or "unknown"
+  std::string role = {};    // "experiment", "agent", "environment" or "unknown"
   // Frames only:
   std::int32_t code = 0;
-  std::string code_name;
-  std::vector<std::uint8_t> payload;  // payload_len bytes, from payload_hex
-  std::string decoded;      // the recorder's rendering; informative only
+  std::string code_name = {};
+  std::vector<std::uint8_t> payload = {};  // payload_len bytes, from payload_hex
+  std::string decoded = {};  // the recorder's rendering; informative only
   // Events only: "SYN", "FIN", "INCOMPLETE frame: header code=6 len=24 but only 0 payload ..."
-  std::string event;
+  std::string event = {};
 
   std::vector<std::uint8_t> FrameBytes() const;  // be32 code | be32 payload_len | payload
 };
