@@ -3,5 +3,10 @@
 # (RLBRIDGE_REGISTER_*) reach every program that links it.
 add_library(rlbridge_proxies OBJECT
   control_messages.cc
+  remote_peer.cc
+  rlglue_agent.cc
+  rlglue_environment.cc
 )
 target_link_libraries(rlbridge_proxies PUBLIC rlbridge_core rlbridge_codec)
+# The accepting socket of the rlglue proxies (remote_peer.cc).
+target_link_libraries(rlbridge_proxies PUBLIC Boost::system spdlog::spdlog Threads::Threads)
