@@ -7,3 +7,8 @@ rlbridge_add_test(core_grid_test SOURCES grid_test.cc LIBS rlbridge_environments
 rlbridge_add_test(core_q_learning_test SOURCES q_learning_test.cc LIBS rlbridge_agents rlbridge_environments rlbridge_core LABELS unit)
 # Its own binary: it replaces the global operator new to count allocations.
 rlbridge_add_test(core_allocation_test SOURCES allocation_test.cc LIBS rlbridge_agents rlbridge_environments rlbridge_core LABELS unit)
+# Reporting, multiple runs and the config file of `rlbridge run`.
+rlbridge_add_test(core_reporting_test SOURCES reporting_test.cc LIBS rlbridge_reporting LABELS unit)
+rlbridge_add_test(core_runs_test SOURCES runs_test.cc LIBS rlbridge_runs LABELS unit)
+rlbridge_add_test(core_run_series_test SOURCES run_series_test.cc LIBS rlbridge_runs rlbridge_agents rlbridge_environments LABELS unit)
+rlbridge_add_test(core_config_test SOURCES config_test.cc LIBS rlbridge_config LABELS unit)
