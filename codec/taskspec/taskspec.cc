@@ -166,7 +166,7 @@ class Parser {
            ExpectKeyword("DISCOUNTFACTOR") && ParseDiscountFactor(spec) && ExpectKeyword("OBSERVATIONS") &&
            ParseSpace(spec.observations, "OBSERVATIONS", "ACTIONS") && ExpectKeyword("ACTIONS") &&
            ParseSpace(spec.actions, "ACTIONS", "REWARDS") && ExpectKeyword("REWARDS") && ParseReward(spec) &&
-           ConsumeKeyword("EXTRA") && ParseExtra(spec);
+           (AtEnd() || (ConsumeKeyword("EXTRA") && ParseExtra(spec)));
   }
 
   bool AtEnd() const { return pos_ >= text_.size(); }
@@ -381,8 +381,14 @@ class Parser {
 
   // EXTRA ends the grammar; the rest of the input after the separator is the text, verbatim with
   // inner and trailing spaces (probe 13). Nothing, or only whitespace, after EXTRA is "no extra",
-  // the C parser's extra_spec = NULL (cases 6, 25). A missing EXTRA keyword is rejected by
-  // ExpectKeyword, as by C (probe 7).
+  // the C parser's extra_spec = NULL (cases 6, 25).
+  //
+  // A spec that ends right after the reward range, with no EXTRA at all, is accepted as "no
+  // extra". Here we part from the C and Python parsers (probe 7), with the Java parser: the
+  // reference C encoder (encode_taskspec) writes exactly that for a spec without extra (cases 6, 8,
+  // 25 `encoded`), and so does dotRL's encoder (golden/taskspec_strings.txt), so real environments
+  // send such strings and an agent must be able to read them. Anything else where EXTRA belongs
+  // is still an error that expects EXTRA.
   bool ParseExtra(TaskSpec& spec) {
     if (AtEnd()) return true;
     if (!ExpectSeparatorAfter("EXTRA")) return false;

@@ -97,7 +97,7 @@ struct TaskSpec {
   Space observations;
   Space actions;
   DoubleRange reward = {DoubleBound::Unspec(), DoubleBound::Unspec()};
-  // nullopt: nothing after EXTRA. Otherwise the text verbatim (inner and trailing spaces kept); it
+  // nullopt: no extra text (nothing after EXTRA, or no EXTRA at all). Otherwise the text verbatim (inner and trailing spaces kept); it
   // is never empty and never starts with whitespace, because the parser skips the separator.
   std::optional<std::string> extra;
 

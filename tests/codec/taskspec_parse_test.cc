@@ -214,6 +214,16 @@ TEST(TaskSpecParse, NothingOrOnlySpacesAfterExtraMeansNoExtra) {
   EXPECT_EQ(ParseOk(base + "   ").extra, std::nullopt);
 }
 
+// The reference C encoder and dotRL's encoder end a spec without extra right after REWARDS.
+TEST(TaskSpecParse, SpecEndingAfterTheRewardRangeHasNoExtra) {
+  const std::string base = std::string(kHead) + "OBSERVATIONS INTS (0 3) ACTIONS INTS (0 1) REWARDS (-1 0)";
+  const TaskSpec spec = ParseOk(base);
+  EXPECT_EQ(spec.extra, std::nullopt);
+  EXPECT_EQ(spec.NumIntObservations(), 1u);
+  EXPECT_EQ(ParseOk(base + "  \n"), spec);
+  EXPECT_EQ(ParseOk(base + " EXTRA"), spec);
+}
+
 TEST(TaskSpecParse, OtherVersionsAreNotTaskSpec3AndKeepTheVersionWord) {
   const std::string text = "VERSION Real-Time-Strategy-1.0 <anything at all>";
   EXPECT_EQ(Parse(text), ParseResult(NotTaskSpec3{text, "Real-Time-Strategy-1.0"}));
@@ -250,7 +260,8 @@ struct Rejection {
 TEST(TaskSpecParse, RejectsWhatTheReferenceCParserRejects) {
   const std::string full_tail = " ACTIONS INTS (0 1) REWARDS (0 1) EXTRA x";
   const Rejection rejections[] = {
-      {"missing EXTRA", std::string(kHead) + "OBSERVATIONS ACTIONS REWARDS (0 1)", "", "EXTRA"},
+      {"other word where EXTRA belongs", std::string(kHead) + "OBSERVATIONS ACTIONS REWARDS (0 1) MORE text", "MORE",
+       "EXTRA"},
       {"discount above 1", "VERSION RL-Glue-3.0 PROBLEMTYPE episodic DISCOUNTFACTOR 1.5 OBSERVATIONS" + full_tail,
        "1.5", "discount factor in [0, 1]"},
       {"negative discount", "VERSION RL-Glue-3.0 PROBLEMTYPE episodic DISCOUNTFACTOR -0.1 OBSERVATIONS" + full_tail,

@@ -162,13 +162,21 @@ const std::map<std::pair<std::string, int>, Deviation>& Deviations() {
   return *deviations;
 }
 
+// Strings that end after REWARDS with no EXTRA: C and Python reject them, we read them as "no
+// extra" (with Java) because the reference C encoder and dotRL's encoder write them (taskspec.cc).
+const std::map<std::pair<std::string, int>, std::vector<RepeatedRange<std::int32_t>>>& AcceptedWithoutExtra() {
+  static const auto* const accepted = new std::map<std::pair<std::string, int>, std::vector<RepeatedRange<std::int32_t>>>{
+      {{"probe_edge_cases.json", 7}, {{1, {0, 1}}}},
+  };
+  return *accepted;
+}
+
 // Where the C parser rejects (-1) a string that starts with VERSION RL-Glue-3.0: the text our
 // error points at (its first occurrence; empty = end of input) and a word of what we expected.
 const std::map<std::pair<std::string, int>, std::pair<std::string, std::string>>& ExpectedErrors() {
   static const auto* const errors = new std::map<std::pair<std::string, int>, std::pair<std::string, std::string>>{
       {{"taskspec_cases.json", 17}, {"0 -0.07 0.07", "repeat count"}},
       {{"probe_edge_cases.json", 5}, {"POSINF", "minimum"}},
-      {{"probe_edge_cases.json", 7}, {"", "EXTRA"}},
       {{"probe_edge_cases.json", 9}, {"1.5", "discount factor"}},
       {{"probe_edge_cases.json", 10}, {"-1", "char count"}},
       {{"probe_edge_cases.json", 12}, {"1) EXTRA", "REWARDS takes exactly (min max)"}},
@@ -192,6 +200,14 @@ void CheckCase(const std::string& file, const json& test_case) {
   const ParseResult result = Parse(spec_text);
   const auto key = std::make_pair(file, id);
 
+  if (auto accepted = AcceptedWithoutExtra().find(key); accepted != AcceptedWithoutExtra().end()) {
+    const auto* ours = std::get_if<TaskSpec>(&result);
+    ASSERT_NE(ours, nullptr);
+    EXPECT_EQ(ours->observations.ints, accepted->second);
+    EXPECT_FALSE(ours->extra.has_value());
+    EXPECT_EQ(test_case.at("java_parser").at("extra"), "");  // the witness: Java reads it too
+    return;
+  }
   if (auto deviation = Deviations().find(key); deviation != Deviations().end()) {
     const auto* ours = std::get_if<TaskSpec>(&result);
     ASSERT_NE(ours, nullptr);
@@ -283,8 +299,7 @@ TEST(TaskSpecReferenceCases, EmitOfEveryParsedCaseParsesBackEqual) {
 }
 
 // The C encoder's output (`encoded`) parses to the values C decoded from it. Without an extra it
-// omits EXTRA, so, like C (encoded_redecode_result -1), we reject it at its end; with EXTRA
-// appended it parses.
+// omits EXTRA, which C itself then rejects (encoded_redecode_result -1); we read it as no extra.
 void CheckReferenceEncoderOutputs(const json& cases) {
   for (const json& test_case : cases) {
     const json& c = test_case.at("c_parser");
@@ -293,14 +308,10 @@ void CheckReferenceEncoderOutputs(const json& cases) {
     SCOPED_TRACE(encoded);
     if (c.at("extra").is_null()) {
       EXPECT_EQ(c.at("encoded_redecode_result"), -1);
-      const ParseResult rejected = Parse(encoded);
-      const auto* error = std::get_if<ParseError>(&rejected);
-      ASSERT_NE(error, nullptr);
-      EXPECT_EQ(error->byte, encoded.size());
-      EXPECT_EQ(error->expected, "EXTRA");
-      const ParseResult with_extra = Parse(encoded + "EXTRA");
-      ASSERT_TRUE(std::holds_alternative<TaskSpec>(with_extra));
-      ExpectMatchesCParser(std::get<TaskSpec>(with_extra), c);
+      const ParseResult result = Parse(encoded);
+      ASSERT_TRUE(std::holds_alternative<TaskSpec>(result));
+      ExpectMatchesCParser(std::get<TaskSpec>(result), c);
+      EXPECT_EQ(Parse(encoded + "EXTRA"), result);
     } else {
       EXPECT_EQ(c.at("encoded_redecode_result"), 0);
       const ParseResult result = Parse(encoded);
@@ -350,10 +361,9 @@ TEST(TaskSpecReferenceCases, EmitMatchesTheReferenceEncoderWhereItsOutputParses)
   CheckEmitAgainstReferenceEncoder("probe_edge_cases.json", *probes);
 }
 
-// dotRL's TaskSpecStringEncoder writes no EXTRA when there is no extra text (COMPONENTS.md §6.4),
-// so its strings are rejected exactly where the C parser rejects a missing EXTRA, at the end; with
-// " EXTRA" appended they parse, and our canonical form reproduces them byte for byte.
-TEST(TaskSpecReferenceCases, DotRlEncoderStringsLackOnlyTheExtraKeyword) {
+// dotRL's TaskSpecStringEncoder writes no EXTRA when there is no extra text (COMPONENTS.md §6.4);
+// we read its strings as specs without extra, and our canonical form is them plus " EXTRA".
+TEST(TaskSpecReferenceCases, DotRlEncoderStringsParseWithoutTheExtraKeyword) {
   std::string why_not;
   const auto text = ReadShared("golden/taskspec_strings.txt", why_not);
   if (!text) GTEST_SKIP() << why_not;
@@ -366,13 +376,9 @@ TEST(TaskSpecReferenceCases, DotRlEncoderStringsLackOnlyTheExtraKeyword) {
     if (colon == std::string::npos || !line.ends_with(kEnd)) continue;  // EXCEPTION and parser-note lines
     const std::string spec_text = line.substr(colon + 2, line.size() - colon - 2 - kEnd.size());
     SCOPED_TRACE(line);
-    const ParseResult rejected = Parse(spec_text);
-    const auto* error = std::get_if<ParseError>(&rejected);
-    ASSERT_NE(error, nullptr);
-    EXPECT_EQ(error->byte, spec_text.size());
-    EXPECT_EQ(error->expected, "EXTRA");
-    const ParseResult parsed = Parse(spec_text + " EXTRA");
+    const ParseResult parsed = Parse(spec_text);
     ASSERT_TRUE(std::holds_alternative<TaskSpec>(parsed));
+    EXPECT_EQ(Parse(spec_text + " EXTRA"), parsed);
     const TaskSpec& spec = std::get<TaskSpec>(parsed);
     EXPECT_GT(spec.NumIntObservations() + spec.NumDoubleObservations(), 0u);
     EXPECT_EQ(spec.NumIntActions(), 1u);
