@@ -98,7 +98,8 @@ struct TaskSpec {
   Space actions;
   DoubleRange reward = {DoubleBound::Unspec(), DoubleBound::Unspec()};
   // nullopt: no extra text (nothing after EXTRA, or no EXTRA at all). Otherwise the text
-  // verbatim (inner and trailing spaces kept); it is never empty and never starts with whitespace, because the parser skips the separator.
+  // verbatim (inner and trailing spaces kept); it is never empty and never starts with
+  // whitespace, because the parser skips the separator.
   std::optional<std::string> extra;
 
   ProblemKind problem_kind() const;
