@@ -4,3 +4,16 @@ add_library(rlbridge_relay
   ../relay/relay.cc
 )
 target_link_libraries(rlbridge_relay PUBLIC rlbridge_codec)
+
+# codec/net: the Asio layer of `rlbridge core` (CoreServer, sessions, connections, transcripts).
+add_library(rlbridge_net
+  connection.cc
+  core_server.cc
+  frame_text.cc
+  latency_summary.cc
+  session.cc
+  session_grouping.cc
+  transcript.cc
+)
+target_link_libraries(rlbridge_net PUBLIC rlbridge_relay rlbridge_codec Boost::system Threads::Threads
+                                   PRIVATE spdlog::spdlog)

@@ -30,3 +30,8 @@ rlbridge_add_test(net_sessions_tests SOURCES sessions_test.cc
 foreach(t net_conformance_tests net_fault_tests net_sessions_tests)
   add_dependencies(${t} rlbridge rlbridge_test_peer)
 endforeach()
+
+# In-process CoreServer tests (codec/net) with scripted peers over loopback, and its pure parts.
+rlbridge_add_test(net_server_unit_tests
+  SOURCES server_unit_session_test.cc server_unit_parts_test.cc
+  LIBS rlbridge_net spdlog::spdlog LABELS unit)

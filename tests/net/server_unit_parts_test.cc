@@ -1,0 +1,142 @@
+// The pure parts of codec/net: the session grouping rule, the latency summary and the
+// transcript text.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "codec/net/frame_text.h"
+#include "codec/net/latency_summary.h"
+#include "codec/net/session_grouping.h"
+#include "codec/wire/encoder.h"
+
+namespace rlbridge::net {
+namespace {
+
+using wire::Role;
+
+TEST(SessionNameFromHandshake, SessionPrefixNamesTheSession) {
+  EXPECT_EQ(SessionNameFromHandshake("session=bench-1"), "bench-1");
+}
+
+TEST(SessionNameFromHandshake, EmptyOtherOrNamelessPayloadsAreAnonymous) {
+  EXPECT_EQ(SessionNameFromHandshake(""), std::nullopt);
+  EXPECT_EQ(SessionNameFromHandshake("hello"), std::nullopt);
+  EXPECT_EQ(SessionNameFromHandshake("session="), std::nullopt);
+  EXPECT_EQ(SessionNameFromHandshake("Session=x"), std::nullopt);
+}
+
+SessionSlots Forming(std::uint64_t id, std::optional<std::string> name, bool experiment, bool agent, bool env) {
+  return SessionSlots{.id = id, .name = std::move(name), .started = false, .has_experiment = experiment,
+                      .has_agent = agent, .has_environment = env};
+}
+
+TEST(PlaceConnection, FirstConnectionCreatesASession) {
+  EXPECT_EQ(PlaceConnection(Role::kAgent, std::nullopt, {}).kind, Placement::Kind::kCreate);
+  EXPECT_EQ(PlaceConnection(Role::kAgent, "a", {}).kind, Placement::Kind::kCreate);
+}
+
+TEST(PlaceConnection, AnonymousJoinsTheOldestFormingSessionThatLacksItsRole) {
+  const std::vector<SessionSlots> sessions = {Forming(1, std::nullopt, false, true, false),
+                                              Forming(2, std::nullopt, false, false, false)};
+  auto env = PlaceConnection(Role::kEnvironment, std::nullopt, sessions);
+  EXPECT_EQ(env.kind, Placement::Kind::kJoin);
+  EXPECT_EQ(env.session_id, 1u);
+  auto second_agent = PlaceConnection(Role::kAgent, std::nullopt, sessions);
+  EXPECT_EQ(second_agent.kind, Placement::Kind::kJoin);
+  EXPECT_EQ(second_agent.session_id, 2u);
+}
+
+TEST(PlaceConnection, SecondAnonymousAgentStartsANewSessionRatherThanReplacingTheFirst) {
+  const std::vector<SessionSlots> sessions = {Forming(1, std::nullopt, false, true, true)};
+  EXPECT_EQ(PlaceConnection(Role::kAgent, std::nullopt, sessions).kind, Placement::Kind::kCreate);
+}
+
+TEST(PlaceConnection, AnonymousNeverJoinsANamedOrStartedSession) {
+  auto started = Forming(2, std::nullopt, true, false, true);
+  started.started = true;
+  const std::vector<SessionSlots> sessions = {Forming(1, "a", false, false, false), started};
+  EXPECT_EQ(PlaceConnection(Role::kAgent, std::nullopt, sessions).kind, Placement::Kind::kCreate);
+}
+
+TEST(PlaceConnection, NamedJoinsItsSessionWhateverTheOrder) {
+  const std::vector<SessionSlots> sessions = {Forming(1, std::nullopt, false, false, false),
+                                              Forming(2, "b", true, false, false)};
+  auto placement = PlaceConnection(Role::kAgent, "b", sessions);
+  EXPECT_EQ(placement.kind, Placement::Kind::kJoin);
+  EXPECT_EQ(placement.session_id, 2u);
+}
+
+TEST(PlaceConnection, NamedDuplicateRoleIsRejected) {
+  const std::vector<SessionSlots> sessions = {Forming(4, "b", false, true, false)};
+  auto placement = PlaceConnection(Role::kAgent, "b", sessions);
+  EXPECT_EQ(placement.kind, Placement::Kind::kReject);
+  EXPECT_EQ(placement.session_id, 4u);
+  EXPECT_EQ(placement.reason, "session 'b' already has an agent");
+}
+
+TEST(PlaceConnection, NamedConnectionForARunningSessionIsRejected) {
+  auto running = Forming(4, "b", true, true, true);
+  running.started = true;
+  const std::vector<SessionSlots> sessions = {running};
+  auto placement = PlaceConnection(Role::kExperiment, "b", sessions);
+  EXPECT_EQ(placement.kind, Placement::Kind::kReject);
+  EXPECT_EQ(placement.reason, "session 'b' is already running");
+}
+
+TEST(SessionNames, LogFormEscapesAndFileFormReplacesUnsafeBytes) {
+  EXPECT_EQ(PrintableName("a b\n'"), "a b\\x0a\\x27");
+  EXPECT_EQ(FileSafeName("../x y"), ".._x_y");
+}
+
+TEST(SummarizeLatencies, MeanAndNearestRankP99) {
+  std::vector<float> samples;
+  for (int i = 1; i <= 200; ++i) samples.push_back(static_cast<float>(i));
+  const auto summary = SummarizeLatencies(samples);
+  EXPECT_EQ(summary.count, 200u);
+  EXPECT_DOUBLE_EQ(summary.mean_us, 100.5);
+  EXPECT_FLOAT_EQ(static_cast<float>(summary.p99_us), 198.0f);
+}
+
+TEST(SummarizeLatencies, OneSampleIsItsOwnP99AndNoSamplesGiveZeros) {
+  const std::vector<float> one = {7.0f};
+  EXPECT_FLOAT_EQ(static_cast<float>(SummarizeLatencies(one).p99_us), 7.0f);
+  EXPECT_EQ(SummarizeLatencies({}).count, 0u);
+}
+
+std::vector<std::uint8_t> PayloadOf(std::span<const std::uint8_t> frame) { return {frame.begin() + 8, frame.end()}; }
+
+TEST(DecodePayloadText, UsesTheReferenceTranscriptNotation) {
+  wire::Encoder encoder;
+  const auto step = PayloadOf(encoder.Encode(
+      wire::RLStepReply{0, 0.0, wire::AbstractType{{1}, {}, {}}, wire::AbstractType{{1}, {0.5}, "ab"}}));
+  EXPECT_EQ(DecodePayloadText(Role::kExperiment, Direction::kCoreToClient, false, 22, step, {}),
+            "i32=0 f64=0.0 adt{ints=[1] doubles=[] chars=''} adt{ints=[1] doubles=[0.5] chars='ab'}");
+  const auto message = PayloadOf(encoder.Encode(wire::AgentMessage{"hi"}));
+  EXPECT_EQ(DecodePayloadText(Role::kAgent, Direction::kCoreToClient, false, 10, message, {}), "str(2)='hi'");
+  const auto episode = PayloadOf(encoder.Encode(wire::RLEpisode{3}));
+  EXPECT_EQ(DecodePayloadText(Role::kExperiment, Direction::kClientToCore, false, 27, episode, {}), "u32=3");
+  const auto big = PayloadOf(encoder.Encode(wire::RLReturnReply{7.8125e147}));
+  EXPECT_EQ(DecodePayloadText(Role::kExperiment, Direction::kCoreToClient, false, 24, big, {}), "f64=7.8125e+147");
+}
+
+TEST(DecodePayloadText, UnknownCodesAndBadPayloadsAreMarkedNotHidden) {
+  const std::vector<std::uint8_t> five = {1, 2, 3, 4, 5};
+  EXPECT_EQ(DecodePayloadText(Role::kExperiment, Direction::kClientToCore, false, 99, five, {}), "unparsed(5 bytes)");
+  EXPECT_EQ(DecodePayloadText(Role::kEnvironment, Direction::kClientToCore, false, 12, five, {}).rfind("undecodable(", 0),
+            0u);
+}
+
+TEST(TranscriptCodeName, HandshakeIsNamedAsAConnectionType) {
+  EXPECT_EQ(TranscriptCodeName(true, 3), "kEnvironmentConnection");
+  EXPECT_EQ(TranscriptCodeName(true, 7), "UNKNOWN_CONNECTION_TYPE");
+  EXPECT_EQ(TranscriptCodeName(false, 13), "kEnvStep");
+  EXPECT_EQ(TranscriptCodeName(false, 99), "UNKNOWN");
+}
+
+TEST(HexBytes, LowercaseTwoDigitsPerByte) {
+  const std::vector<std::uint8_t> bytes = {0x00, 0x0f, 0xa0, 0xff};
+  EXPECT_EQ(HexBytes(bytes), "000fa0ff");
+}
+
+}  // namespace
+}  // namespace rlbridge::net
