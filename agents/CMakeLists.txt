@@ -4,5 +4,6 @@
 add_library(rlbridge_agents OBJECT
   q_learning.cc
   random_agent.cc
+  sarsa.cc
 )
 target_link_libraries(rlbridge_agents PUBLIC rlbridge_core)

@@ -5,6 +5,8 @@ rlbridge_add_test(core_registry_test SOURCES registry_test.cc LIBS rlbridge_agen
 rlbridge_add_test(core_experiment_test SOURCES experiment_test.cc LIBS rlbridge_agents rlbridge_environments rlbridge_core LABELS unit)
 rlbridge_add_test(core_grid_test SOURCES grid_test.cc LIBS rlbridge_environments rlbridge_core LABELS unit)
 rlbridge_add_test(core_q_learning_test SOURCES q_learning_test.cc LIBS rlbridge_agents rlbridge_environments rlbridge_core LABELS unit)
+# Its own operator new counts allocations for the warm-step test.
+rlbridge_add_test(sarsa_test SOURCES sarsa_test.cc LIBS rlbridge_agents rlbridge_environments rlbridge_core LABELS unit)
 # Its own binary: it replaces the global operator new to count allocations.
 rlbridge_add_test(core_allocation_test SOURCES allocation_test.cc LIBS rlbridge_agents rlbridge_environments rlbridge_core LABELS unit)
 # Reporting, multiple runs and the config file of `rlbridge run`.
