@@ -41,7 +41,7 @@ std::string ErrorOf(const std::function<void()>& action) {
 
 TEST(RegistryTest, ListsAgentsByProblemType) {
   const Registry& registry = Registry::Instance();
-  EXPECT_EQ(Names(registry.Agents(ProblemTypeOf<int, int>())), (std::vector<std::string>{"q-learning", "random"}));
+  EXPECT_EQ(Names(registry.Agents(ProblemTypeOf<int, int>())), (std::vector<std::string>{"q-learning", "random", "sarsa"}));
   EXPECT_EQ(Names(registry.Agents(ProblemTypeOf<double, double>())), (std::vector<std::string>{"random"}));
   EXPECT_EQ(registry.Find(ComponentKind::kAgent, "random").size(), 3u);
 }
@@ -62,7 +62,7 @@ TEST(RegistryTest, BuildsByNameAndProblemType) {
 
 TEST(RegistryTest, UnknownNameSuggestsAndListsTheValidOnes) {
   EXPECT_EQ(ErrorOf([] { Registry::Instance().MakeAgent<int, int>("q-lerning"); }),
-            "no agent 'q-lerning' for (int state, int action); did you mean 'q-learning'? (q-learning, random)");
+            "no agent 'q-lerning' for (int state, int action); did you mean 'q-learning'? (q-learning, random, sarsa)");
 }
 
 TEST(RegistryTest, ListsParametersFromADefaultInstance) {
@@ -94,7 +94,7 @@ TEST(MakeExperimentTest, CompatiblePairBuildsTheMatchingInstantiation) {
 }
 
 TEST(MakeExperimentTest, UnknownAgentListsEachNameOnce) {
-  EXPECT_EQ(ErrorOf([] { MakeExperiment("nonexistent", "grid"); }), "no agent 'nonexistent' (q-learning, random)");
+  EXPECT_EQ(ErrorOf([] { MakeExperiment("nonexistent", "grid"); }), "no agent 'nonexistent' (q-learning, random, sarsa)");
 }
 
 TEST(MakeExperimentTest, UnknownEnvironmentSuggestsTheClosest) {
