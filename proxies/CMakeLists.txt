@@ -3,6 +3,10 @@
 # (RLBRIDGE_REGISTER_*) reach every program that links it.
 add_library(rlbridge_proxies OBJECT
   control_messages.cc
+  description_taskspec.cc
+  served_component.cc
+  serve_agent.cc
+  serve_environment.cc
   remote_peer.cc
   rlglue_agent.cc
   rlglue_environment.cc
@@ -10,3 +14,5 @@ add_library(rlbridge_proxies OBJECT
 target_link_libraries(rlbridge_proxies PUBLIC rlbridge_core rlbridge_codec)
 # The accepting socket of the rlglue proxies (remote_peer.cc).
 target_link_libraries(rlbridge_proxies PUBLIC Boost::system spdlog::spdlog Threads::Threads)
+# The served agent and environment run inside codec/client's agent and environment loops.
+target_link_libraries(rlbridge_proxies PUBLIC rlbridge_client)
