@@ -1,0 +1,166 @@
+// `rlbridge check` as a user runs it: the real binary on port 0 against real components (the
+// independent Python peer, our own serve-agent / serve-env / experiment, and deliberately broken
+// peers from broken_peer.py), asserting the exit status and the rows of its --json report.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "tests/check/check_process.h"
+
+namespace rlbridge::conformance::testing {
+namespace {
+
+const std::string kPeer = RLBRIDGE_PEER_SCRIPT;
+const std::string kBroken = RLBRIDGE_BROKEN_PEER_SCRIPT;
+const std::string kPython = RLBRIDGE_PYTHON;
+
+std::vector<std::string> Peer(const std::vector<std::string>& args, std::uint16_t port) {
+  std::vector<std::string> argv{kPython, kPeer};
+  argv.insert(argv.end(), args.begin(), args.end());
+  argv.insert(argv.end(), {"--port", std::to_string(port)});
+  return argv;
+}
+
+std::vector<std::string> Broken(const std::string& mode, std::uint16_t port) {
+  return {kPython, kBroken, mode, "--port", std::to_string(port)};
+}
+
+std::vector<std::string> Rlbridge(const std::vector<std::string>& args, std::uint16_t port) {
+  std::vector<std::string> argv{RLBRIDGE_BINARY};
+  argv.insert(argv.end(), args.begin(), args.end());
+  argv.insert(argv.end(), {"--port", std::to_string(port)});
+  return argv;
+}
+
+void ExpectNoFailure(const CheckRun& run) {
+  ASSERT_TRUE(run.report.is_object()) << run.Table();
+  EXPECT_EQ(run.exit_code, 0) << run.Table();
+  EXPECT_TRUE(run.report["passed"].get<bool>()) << run.Table();
+  for (const auto& row : run.report["checks"]) EXPECT_NE(row["result"], "FAIL") << run.Table();
+}
+
+void ExpectRow(const CheckRun& run, const std::string& name, const std::string& result, const std::string& why_part) {
+  const auto row = run.Row(name);
+  ASSERT_FALSE(row.empty()) << "no row '" << name << "'\n" << run.Table();
+  EXPECT_EQ(row["result"], result) << run.Table();
+  EXPECT_NE(row["why"].get<std::string>().find(why_part), std::string::npos)
+      << "'" << name << "' why lacks '" << why_part << "'\n" << run.Table();
+}
+
+// ---- Components that conform.
+
+TEST(CheckAgent, PythonRandomAgentPassesEveryCheck) {
+  const CheckRun run = RunCheck("agent", {}, [](std::uint16_t port) { return Peer({"agent", "--kind", "random"}, port); });
+  ExpectNoFailure(run);
+  ExpectRow(run, "600 KB observation", "PASS", "600012 bytes");
+  ExpectRow(run, "extreme doubles in observations", "PASS", "nan");
+  // The Python peer echoes messages, so its UTF-8 replies are exercised, and it answers kRLTerm as the C codec does.
+  ExpectRow(run, "agent_message UTF-8", "PASS", "valid UTF-8");
+  ExpectRow(run, "kRLTerm answer", "PASS", "answered 35, 0");
+  EXPECT_EQ(run.report["checks"].size(), 18u) << run.Table();
+}
+
+TEST(CheckEnvironment, PythonChainEnvironmentPassesEveryCheck) {
+  const CheckRun run = RunCheck("environment", {}, [](std::uint16_t port) { return Peer({"environment"}, port); });
+  ExpectNoFailure(run);
+  ExpectRow(run, "env_init", "PASS", "a Task Spec 3.0 our parser reads");
+  ExpectRow(run, "env_step to terminal", "PASS", "terminal 1 at step");
+  ExpectRow(run, "600 KB action", "PASS", "answered 13");
+  ExpectRow(run, "close after kRLTerm", "PASS", "closed");
+}
+
+TEST(CheckExperiment, PythonScriptAllPassesAndEveryCommandIsExercised) {
+  const CheckRun run =
+      RunCheck("experiment", {}, [](std::uint16_t port) { return Peer({"experiment", "--script", "all"}, port); });
+  ExpectNoFailure(run);
+  ExpectRow(run, "commands exercised", "PASS", "kRLAgentEnd x1");
+  EXPECT_EQ(run.Row("commands exercised")["why"].get<std::string>().find("not exercised: kRLInit"), std::string::npos);
+}
+
+TEST(CheckExperiment, PythonEpisodesWithTermEndsWithTerm) {
+  const CheckRun run = RunCheck(
+      "experiment", {}, [](std::uint16_t port) { return Peer({"experiment", "--episodes", "2", "--term"}, port); });
+  ExpectNoFailure(run);
+  ExpectRow(run, "session end", "PASS", "kRLTerm");
+  ExpectRow(run, "commands exercised", "PASS", "kRLEpisode x2");
+}
+
+// ---- Our own daemons.
+
+TEST(CheckAgent, ServeAgentRandomPassesWithAnIntTaskSpec) {
+  // Native agents have one element type per space (int or double), so the default mixed spec is not
+  // for them; an int spec exercises everything but the double observations (SKIP, not FAIL).
+  const CheckRun run = RunCheck(
+      "agent",
+      {"--task-spec", "VERSION RL-Glue-3.0 PROBLEMTYPE episodic DISCOUNTFACTOR 0.9 OBSERVATIONS INTS (0 4) (-10 10) "
+                      "ACTIONS INTS (0 3) REWARDS (-1 1) EXTRA rlbridge check"},
+      [](std::uint16_t port) { return Rlbridge({"serve-agent", "random", "--problem-type", "int-int"}, port); });
+  ExpectNoFailure(run);
+  ExpectRow(run, "600 KB observation", "PASS", "150000 ints");
+  ExpectRow(run, "extreme doubles in observations", "SKIP", "no double observations");
+}
+
+TEST(CheckEnvironment, ServeEnvGridPasses) {
+  const CheckRun run = RunCheck("environment", {}, [](std::uint16_t port) { return Rlbridge({"serve-env", "grid"}, port); });
+  ExpectNoFailure(run);
+  ExpectRow(run, "env_step to terminal", "PASS", "kEnvStep (13)");
+}
+
+TEST(CheckExperiment, RlbridgeExperimentPasses) {
+  const CheckRun run =
+      RunCheck("experiment", {}, [](std::uint16_t port) { return Rlbridge({"experiment", "--episodes", "3"}, port); });
+  ExpectNoFailure(run);
+  ExpectRow(run, "commands exercised", "PASS", "kRLInit x1");
+}
+
+// ---- Components that do not conform: the specific check fails, saying why.
+
+TEST(CheckAgent, WrongReplyCodeToAgentStepFailsAgentStep) {
+  const CheckRun run = RunCheck("agent", {}, [](std::uint16_t port) { return Broken("wrong-step-code", port); });
+  EXPECT_EQ(run.exit_code, 1) << run.Table();
+  ExpectRow(run, "agent_start", "PASS", "answered 5");
+  ExpectRow(run, "agent_step x5", "FAIL", "got kAgentStart (5)");
+  ExpectRow(run, "agent_step x5", "FAIL", "expected code kAgentStep (6)");
+}
+
+TEST(CheckAgent, JavaStyleUtf16StringLengthsFailTheUtf8Message) {
+  const CheckRun run = RunCheck("agent", {}, [](std::uint16_t port) { return Broken("java-utf16", port); });
+  EXPECT_EQ(run.exit_code, 1) << run.Table();
+  ExpectRow(run, "agent_message 100 KB", "PASS", "102400 ASCII bytes");
+  ExpectRow(run, "agent_message UTF-8", "FAIL", "Java codec");
+  ExpectRow(run, "extreme ints in observations", "SKIP", "'agent_message UTF-8' ended the session");
+}
+
+TEST(CheckAgent, HungAgentFailsTheStepAndSkipsTheRest) {
+  const CheckRun run =
+      RunCheck("agent", {"--reply-timeout", "0.5"}, [](std::uint16_t port) { return Broken("hang-on-step", port); });
+  EXPECT_EQ(run.exit_code, 1) << run.Table();
+  ExpectRow(run, "agent_step x5", "FAIL", "no reply");
+  ExpectRow(run, "kRLTerm answer", "SKIP", "'agent_step x5' ended the session");
+}
+
+TEST(CheckEnvironment, TerminalFlagOtherThanZeroOrOneFails) {
+  const CheckRun run = RunCheck("environment", {}, [](std::uint16_t port) { return Broken("terminal-two", port); });
+  EXPECT_EQ(run.exit_code, 1) << run.Table();
+  ExpectRow(run, "env_start", "PASS", "answered 12");
+  ExpectRow(run, "env_step to terminal", "FAIL", "terminal = 2");
+}
+
+TEST(CheckExperiment, UndefinedRequestCodeFails) {
+  const CheckRun run = RunCheck("experiment", {}, [](std::uint16_t port) { return Broken("unknown-code", port); });
+  EXPECT_EQ(run.exit_code, 1) << run.Table();
+  ExpectRow(run, "codes defined", "FAIL", "99");
+  ExpectRow(run, "commands exercised", "PASS", "kRLInit x1");
+}
+
+TEST(CheckAgent, EnvironmentConnectingToAnAgentCheckFailsTheHandshake) {
+  const CheckRun run = RunCheck("agent", {}, [](std::uint16_t port) { return Peer({"environment"}, port); });
+  EXPECT_EQ(run.exit_code, 1) << run.Table();
+  ExpectRow(run, "handshake", "FAIL", "kEnvironmentConnection (3)");
+  ExpectRow(run, "agent_init", "SKIP", "not run");
+}
+
+}  // namespace
+}  // namespace rlbridge::conformance::testing
