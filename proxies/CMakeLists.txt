@@ -16,3 +16,7 @@ target_link_libraries(rlbridge_proxies PUBLIC rlbridge_core rlbridge_codec)
 target_link_libraries(rlbridge_proxies PUBLIC Boost::system spdlog::spdlog Threads::Threads)
 # The served agent and environment run inside codec/client's agent and environment loops.
 target_link_libraries(rlbridge_proxies PUBLIC rlbridge_client)
+# `rlbridge check`'s conformance batteries (their own library, proxies/conformance/).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/conformance/CMakeLists.txt)
+  add_subdirectory(conformance)
+endif()
