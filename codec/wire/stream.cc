@@ -14,13 +14,15 @@ std::optional<Error> ParseAs(const Frame& frame, const Limits& limits, AnyMessag
   return Parse(frame, limits, *message);
 }
 
+using ParseFunction = std::optional<Error> (*)(const Frame&, const Limits&, AnyMessage&);
+
+// One parser per alternative, indexed like Stream.
 template <std::size_t... I>
-std::optional<Error> ParseIndex(std::size_t index, const Frame& frame, const Limits& limits, AnyMessage& out,
-                                std::index_sequence<I...>) {
-  std::optional<Error> result;
-  ((index == I ? (result = ParseAs<I>(frame, limits, out), true) : false) || ...);
-  return result;
+constexpr std::array<ParseFunction, sizeof...(I)> MakeParsers(std::index_sequence<I...>) {
+  return {&ParseAs<I>...};
 }
+constexpr auto kParsers = MakeParsers(std::make_index_sequence<std::variant_size_v<AnyMessage>>{});
+static_assert(kParsers.size() == kAllStreams.size());
 
 }  // namespace
 
@@ -47,9 +49,7 @@ Stream StreamOf(Role role, bool from_client) {
 }
 
 std::optional<Error> Parse(Stream stream, const Frame& frame, const Limits& limits, AnyMessage& out) {
-  static_assert(std::variant_size_v<AnyMessage> == kAllStreams.size());
-  return ParseIndex(static_cast<std::size_t>(stream), frame, limits, out,
-                    std::make_index_sequence<std::variant_size_v<AnyMessage>>{});
+  return kParsers.at(static_cast<std::size_t>(stream))(frame, limits, out);
 }
 
 std::span<const std::uint8_t> Encode(Encoder& encoder, const AnyMessage& message) {
