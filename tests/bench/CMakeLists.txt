@@ -1,8 +1,8 @@
-# Google Benchmark programs (-DRLBRIDGE_BENCHMARKS=ON, the default); run by hand, not by CTest.
-function(rlbridge_add_benchmark name)
-  cmake_parse_arguments(B "" "" "SOURCES;LIBS" ${ARGN})
-  add_executable(${name} ${B_SOURCES})
-  target_link_libraries(${name} PRIVATE ${B_LIBS} benchmark::benchmark)
-endfunction()
+# Google Benchmark programs (built when RLBRIDGE_BENCHMARKS is on). Run them by hand; they assert nothing.
+add_executable(native_loop_bench native_loop_bench.cc)
+target_link_libraries(native_loop_bench PRIVATE rlbridge_agents rlbridge_environments rlbridge_core
+                      benchmark::benchmark benchmark::benchmark_main)
 
-rlbridge_add_benchmark(wire_bench SOURCES wire_bench.cc LIBS rlbridge_codec)
+# Wire codec encode/decode throughput (wire_bench.cc has its own BENCHMARK_MAIN).
+add_executable(wire_bench wire_bench.cc)
+target_link_libraries(wire_bench PRIVATE rlbridge_codec benchmark::benchmark)
