@@ -7,6 +7,7 @@ add_executable(rlbridge
   cli/parameter_flags.cc
   cli/progress.cc
   cli/run_command.cc
+  cli/stderr_log.cc
   cli/stop_signals.cc
 )
 target_link_libraries(rlbridge PRIVATE rlbridge_codec CLI11::CLI11 spdlog::spdlog Threads::Threads)

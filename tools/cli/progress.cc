@@ -6,7 +6,7 @@
 #include <numeric>
 #include <string>
 
-#include <spdlog/spdlog.h>
+#include "tools/cli/stderr_log.h"
 
 
 namespace rlbridge::cli {
@@ -93,7 +93,7 @@ void ProgressDisplay::PrintIfDue() {
     std::fprintf(stderr, "\r%s\x1b[K", line.c_str());
     std::fflush(stderr);
   } else {
-    spdlog::info("{}", line);
+    StderrLog().info("{}", line);
   }
   printed_ = true;
   last_print_ = now;

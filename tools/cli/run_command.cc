@@ -9,7 +9,6 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
-#include <spdlog/spdlog.h>
 
 #include "core/config/run_settings.h"
 #include "core/parameter.h"
@@ -18,6 +17,7 @@
 #include "tools/cli/command.h"
 #include "tools/cli/parameter_flags.h"
 #include "tools/cli/progress.h"
+#include "tools/cli/stderr_log.h"
 #include "tools/cli/stop_signals.h"
 
 namespace rlbridge::cli {
@@ -151,7 +151,7 @@ int Run(const RunFlags& flags, const CLI::App& command) {
     std::cerr << "rlbridge run: " << error << "; wrote " << Joined(outcome.files) << "\n";
     return kExitRunFailed;
   }
-  spdlog::info("wrote {}", Joined(outcome.files));
+  StderrLog().info("wrote {}", Joined(outcome.files));
   return 0;
 }
 
@@ -170,6 +170,10 @@ void AddRunCommand(CLI::App& root, int& exit_code) {
   command->add_option("--report", flags->reports, "report spec, repeatable (grammar below)");
   command->add_option("--config", flags->config_file, "JSON config file (schema below); flags override it");
   command->add_option("--param", flags->parameters, "parameter PATH=VALUE, repeatable (agent.epsilon=0.2)");
+  // A flag given twice takes its last value, so a command line can be extended to override itself.
+  for (CLI::Option* option : command->get_options())
+    if (option->get_name() != "--report" && option->get_name() != "--param")
+      option->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   command->callback([flags, command, &exit_code] { exit_code = Run(*flags, *command); });
 }
 

@@ -1,0 +1,272 @@
+// `rlbridge run` and `rlbridge list` as a user meets them: the built binary, run in a temporary
+// folder, judged by its exit code, its stderr and the report files it leaves.
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+extern char** environ;
+
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+std::string ReadAll(const std::filesystem::path& path) {
+  std::ifstream file(path, std::ios::binary);
+  std::stringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+std::vector<std::string> Lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream stream(text);
+  for (std::string line; std::getline(stream, line);) lines.push_back(line);
+  return lines;
+}
+
+struct Finished {
+  int exit_code = -1;  // 128 + signal when killed by one, as a shell reports it
+  std::string stderr_text;
+};
+
+class CliRunTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    directory_ = std::filesystem::temp_directory_path() /
+                 ("rlbridge-cli-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    std::filesystem::remove_all(directory_);
+    std::filesystem::create_directories(directory_);
+  }
+  void TearDown() override { std::filesystem::remove_all(directory_); }
+
+  // Starts `rlbridge args...` in `folder` (inside the test's directory), stdout and stderr to files.
+  pid_t Start(const std::vector<std::string>& args, const std::string& folder = ".") {
+    const auto cwd = directory_ / folder;
+    std::filesystem::create_directories(cwd);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addchdir_np(&actions, cwd.c_str());
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, (directory_ / "stdout.txt").c_str(),
+                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, (directory_ / "stderr.txt").c_str(),
+                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    std::vector<std::string> argv_strings{RLBRIDGE_BINARY};
+    argv_strings.insert(argv_strings.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (auto& s : argv_strings) argv.push_back(s.data());
+    argv.push_back(nullptr);
+    pid_t pid = 0;
+    const int error = posix_spawn(&pid, RLBRIDGE_BINARY, &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    EXPECT_EQ(error, 0) << "cannot start " << RLBRIDGE_BINARY;
+    return pid;
+  }
+
+  Finished Wait(pid_t pid) {
+    int status = 0;
+    waitpid(pid, &status, 0);
+    Finished finished;
+    finished.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    finished.stderr_text = ReadAll(directory_ / "stderr.txt");
+    return finished;
+  }
+
+  Finished Run(const std::vector<std::string>& args, const std::string& folder = ".") {
+    return Wait(Start(args, folder));
+  }
+
+  std::string File(const std::string& path) { return ReadAll(directory_ / path); }
+
+  // Starts an unlimited run, waits until its report has a row, sends `signal_number`.
+  Finished InterruptOnceARowIsWritten(int signal_number) {
+    const pid_t pid = Start({"run", "--env", "grid", "--agent", "q-learning", "--episodes", "0", "--report",
+                             "file=long.csv,every=episode,columns=episode;episode_length;episode_return;agent.td:mean"});
+    // Readiness, not a delay: poll until the header and one row are on disk (the run never ends
+    // by itself), failing if the process exits first.
+    for (;;) {
+      if (Lines(File("long.csv")).size() >= 2) break;
+      int status = 0;
+      if (waitpid(pid, &status, WNOHANG) == pid) {
+        ADD_FAILURE() << "rlbridge exited before writing a row: " << File("stderr.txt");
+        return {};
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    kill(pid, signal_number);
+    return Wait(pid);
+  }
+
+  void ExpectEveryLineComplete(const std::string& text, std::size_t columns) {
+    ASSERT_FALSE(text.empty());
+    EXPECT_EQ(text.back(), '\n') << "the last row is cut";
+    for (const std::string& line : Lines(text)) {
+      EXPECT_EQ(static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')), columns - 1) << line;
+    }
+  }
+
+  std::filesystem::path directory_;
+};
+
+const std::vector<std::string> kGridQLearning{"run", "--env", "grid", "--agent", "q-learning", "--episodes", "20",
+                                              "--seed", "3"};
+
+std::vector<std::string> With(std::vector<std::string> args, const std::vector<std::string>& more) {
+  args.insert(args.end(), more.begin(), more.end());
+  return args;
+}
+
+TEST_F(CliRunTest, WithoutReportsWritesOneRowPerEpisodeWithNumberLengthAndReturn) {
+  const Finished finished = Run(kGridQLearning);
+  ASSERT_EQ(finished.exit_code, 0) << finished.stderr_text;
+  const auto lines = Lines(File("episodes.csv"));
+  ASSERT_EQ(lines.size(), 21u);
+  EXPECT_EQ(lines[0], "episode,episode_length,episode_return");
+  EXPECT_THAT(lines[1], StartsWith("1,"));
+  EXPECT_THAT(lines[20], StartsWith("20,"));
+  EXPECT_THAT(finished.stderr_text, HasSubstr("wrote episodes.csv"));
+}
+
+TEST_F(CliRunTest, AgentEpsilonFlagChangesTheRunInEachSpelling) {
+  ASSERT_EQ(Run(kGridQLearning, "default").exit_code, 0);
+  ASSERT_EQ(Run(With(kGridQLearning, {"--agent.epsilon", "0.2"}), "spaced").exit_code, 0);
+  ASSERT_EQ(Run(With(kGridQLearning, {"--agent.epsilon=0.2"}), "equals").exit_code, 0);
+  ASSERT_EQ(Run(With(kGridQLearning, {"--param", "agent.epsilon=0.2"}), "param").exit_code, 0);
+  const std::string changed = File("spaced/episodes.csv");
+  EXPECT_NE(changed, File("default/episodes.csv")) << "epsilon 0.2 explores differently from the default 0.1";
+  EXPECT_EQ(changed, File("equals/episodes.csv"));
+  EXPECT_EQ(changed, File("param/episodes.csv"));
+}
+
+TEST_F(CliRunTest, TheSameSeedGivesIdenticalReportsAndAnotherSeedDoesNot) {
+  ASSERT_EQ(Run(kGridQLearning, "a").exit_code, 0);
+  ASSERT_EQ(Run(kGridQLearning, "b").exit_code, 0);
+  ASSERT_EQ(Run(With(kGridQLearning, {"--seed", "4"}), "c").exit_code, 0);
+  EXPECT_EQ(File("a/episodes.csv"), File("b/episodes.csv"));
+  EXPECT_NE(File("a/episodes.csv"), File("c/episodes.csv"));
+}
+
+TEST_F(CliRunTest, SeveralRunsWritePerRunFilesWithSeedsMasterPlusKMinusOneAndTheAggregates) {
+  const Finished finished = Run(With(kGridQLearning, {"--runs", "3", "--report", "file=r.csv"}), "series");
+  ASSERT_EQ(finished.exit_code, 0) << finished.stderr_text;
+  ASSERT_EQ(Run(With(kGridQLearning, {"--seed", "5", "--report", "file=r.csv"}), "single").exit_code, 0);
+  EXPECT_EQ(File("series/r-3.csv"), File("single/r.csv")) << "run 3 of seed 3 is the run of seed 5";
+  EXPECT_NE(File("series/r-1.csv"), File("series/r-2.csv"));
+  const auto aggregate = Lines(File("series/r-aggregate.csv"));
+  ASSERT_EQ(aggregate.size(), 21u);
+  EXPECT_THAT(aggregate[0], StartsWith("n,mean(episode),std(episode),ci95(episode),mean(episode_length)"));
+  EXPECT_THAT(aggregate[1], StartsWith("3,1,0,0,"));
+  EXPECT_THAT(File("series/r-aggregate.tex"), HasSubstr("episode & episode\\_length & episode\\_return \\\\"));
+  for (const char* name : {"r-1.csv", "r-2.csv", "r-3.csv", "r-aggregate.csv", "r-aggregate.tex"})
+    EXPECT_THAT(finished.stderr_text, HasSubstr(name));
+}
+
+TEST_F(CliRunTest, ConfigFileIsReadAndFlagsOverrideIt) {
+  std::ofstream(directory_ / "setting.json") << R"({
+    "env": "grid", "agent": {"name": "q-learning", "epsilon": 0.2},
+    "experiment": {"episodes": 7, "seed": 3}, "reports": ["file=from-config.csv"]})";
+  const std::string config = (directory_ / "setting.json").string();
+  ASSERT_EQ(Run({"run", "--config", config}, "file").exit_code, 0);
+  EXPECT_EQ(Lines(File("file/from-config.csv")).size(), 8u);
+
+  ASSERT_EQ(Run({"run", "--config", config, "--episodes", "4", "--agent.epsilon", "0.3"}, "overridden").exit_code, 0);
+  ASSERT_EQ(Run({"run", "--env", "grid", "--agent", "q-learning", "--episodes", "4", "--seed", "3",
+                 "--agent.epsilon", "0.3", "--report", "file=from-config.csv"},
+                "flags")
+                .exit_code,
+            0);
+  EXPECT_EQ(File("overridden/from-config.csv"), File("flags/from-config.csv"))
+      << "the file's seed and report with the flags' episodes and epsilon";
+}
+
+TEST_F(CliRunTest, AReportSpecChoosesTriggerColumnsAndAccumulators) {
+  ASSERT_EQ(Run(With(kGridQLearning, {"--report", "file=td.csv,every=5-episodes,columns=episode;episode_return:mean;"
+                                                  "agent.td:min;agent.td:count"}))
+                .exit_code,
+            0);
+  const auto lines = Lines(File("td.csv"));
+  ASSERT_EQ(lines.size(), 5u);
+  EXPECT_EQ(lines[0], "episode,episode_return:mean,agent.td:min,agent.td:count");
+  EXPECT_THAT(lines[1], StartsWith("5,"));
+  EXPECT_THAT(lines[4], StartsWith("20,"));
+}
+
+TEST_F(CliRunTest, UnknownComponentSuggestsTheClosestName) {
+  const Finished finished = Run({"run", "--env", "grid", "--agent", "q-learnin"});
+  EXPECT_EQ(finished.exit_code, 2);
+  EXPECT_THAT(finished.stderr_text, StartsWith("rlbridge run: no agent 'q-learnin'; did you mean 'q-learning'? ("));
+  EXPECT_EQ(std::count(finished.stderr_text.begin(), finished.stderr_text.end(), '\n'), 1) << "one line";
+}
+
+TEST_F(CliRunTest, OutOfBoundsParameterSaysTheBoundsAndFails) {
+  const Finished finished = Run(With(kGridQLearning, {"--agent.epsilon", "0.9"}));
+  EXPECT_EQ(finished.exit_code, 2);
+  EXPECT_THAT(finished.stderr_text, StartsWith("rlbridge run: agent.epsilon: 0.9 is outside [0, 0.5]"));
+  EXPECT_EQ(std::count(finished.stderr_text.begin(), finished.stderr_text.end(), '\n'), 1) << "one line";
+  EXPECT_FALSE(std::filesystem::exists(directory_ / "episodes.csv")) << "nothing ran";
+}
+
+TEST_F(CliRunTest, UnknownParameterSuggestsTheClosestName) {
+  const Finished finished = Run(With(kGridQLearning, {"--agent.epsilom", "0.1"}));
+  EXPECT_EQ(finished.exit_code, 2);
+  EXPECT_THAT(finished.stderr_text, HasSubstr("no parameter 'epsilom' on q-learning; did you mean 'epsilon'?"));
+}
+
+TEST_F(CliRunTest, BadReportSpecListsWhatIsValid) {
+  const Finished finished = Run(With(kGridQLearning, {"--report", "file=a.csv,columns=agent.td:average"}));
+  EXPECT_EQ(finished.exit_code, 2);
+  EXPECT_THAT(finished.stderr_text, HasSubstr("no accumulator 'average'; valid: current, mean, sum, min, max, count"));
+}
+
+TEST_F(CliRunTest, MisspeltOptionSuggestsTheOption) {
+  const Finished finished = Run({"run", "--env", "grid", "--agent", "random", "--episdoes", "3"});
+  EXPECT_EQ(finished.exit_code, 2);
+  EXPECT_THAT(finished.stderr_text, HasSubstr("unexpected argument '--episdoes'; did you mean '--episodes'?"));
+}
+
+TEST_F(CliRunTest, CtrlCStopsBetweenStepsKeepsWholeRowsAndExits130) {
+  const Finished finished = InterruptOnceARowIsWritten(SIGINT);
+  EXPECT_EQ(finished.exit_code, 130) << finished.stderr_text;
+  EXPECT_THAT(finished.stderr_text, HasSubstr("stopped by SIGINT; wrote the rows complete so far to long.csv"));
+  ExpectEveryLineComplete(File("long.csv"), 4);
+}
+
+TEST_F(CliRunTest, SigtermStopsTheSameWayAndExits143) {
+  const Finished finished = InterruptOnceARowIsWritten(SIGTERM);
+  EXPECT_EQ(finished.exit_code, 143) << finished.stderr_text;
+  ExpectEveryLineComplete(File("long.csv"), 4);
+}
+
+TEST_F(CliRunTest, ListShowsComponentsParametersBoundsAndReportedValues) {
+  ASSERT_EQ(Run({"list"}).exit_code, 0);
+  const std::string out = File("stdout.txt");
+  EXPECT_THAT(out, HasSubstr("(int state, int action):"));
+  EXPECT_THAT(out, HasSubstr("q-learning: tabular Q-learning"));
+  EXPECT_THAT(out, HasSubstr("epsilon           double, default 0.1, in [0, 0.5]: probability"));
+  EXPECT_THAT(out, HasSubstr("td: TD error of the last update"));
+  EXPECT_THAT(out, HasSubstr("experiment.episodes"));
+  EXPECT_THAT(out, HasSubstr("episode_return: sum of rewards of the last finished episode (once per episode)"));
+}
+
+TEST_F(CliRunTest, RunHelpDocumentsTheReportGrammarAndTheConfigSchema) {
+  ASSERT_EQ(Run({"run", "--help"}).exit_code, 0);
+  const std::string out = File("stdout.txt");
+  EXPECT_THAT(out, HasSubstr("TRIGGER  := episode | N-episodes | step | N-steps | experiment"));
+  EXPECT_THAT(out, HasSubstr("ACCUMULATOR := current (default) | mean | sum | min | max | count"));
+  EXPECT_THAT(out, HasSubstr("Config file (--config FILE, JSON"));
+}
+
+}  // namespace
