@@ -18,7 +18,7 @@ target_link_libraries(rlbridge PRIVATE rlbridge_runs rlbridge_config rlbridge_re
                                        rlbridge_environments rlbridge_core)
 # `rlbridge bench`: the loopback floor and steps/s through the core, with codec/client peers.
 target_sources(rlbridge PRIVATE cli/bench_command.cc cli/bench_loopback.cc cli/bench_session.cc)
-target_link_libraries(rlbridge PRIVATE rlbridge_client)
+target_link_libraries(rlbridge PRIVATE rlbridge_client rlbridge_net)
 # `rlbridge core`: the RL-Glue core over codec/net (CoreServer).
 target_sources(rlbridge PRIVATE cli/core_command.cc)
 target_link_libraries(rlbridge PRIVATE rlbridge_net)

@@ -12,6 +12,7 @@
 #include "codec/client/experiment.h"
 #include "tests/net/support/client_session.h"
 #include "tests/net/support/core_process.h"
+#include "tests/net/support/raw_connection.h"
 
 namespace rlbridge::testing {
 namespace {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
 
 #include "tools/cli/bench_loopback.h"
 #include "tools/cli/bench_session.h"
@@ -26,6 +27,7 @@ struct BenchOptions {
   int steps = 20'000;       // small observations, per session
   int large_steps = 400;    // 600 KB observations
   int warm_up = 200;
+  std::string core = "in-process";  // or "spawn": this binary's `core` subcommand in a child process
 };
 
 double Micros(std::chrono::nanoseconds d) { return static_cast<double>(d.count()) / 1e3; }
@@ -45,14 +47,26 @@ int RunBench(const BenchOptions& options) {
               "trip (%d round trips); step floor 2 x RTT = %.2f us\n\n",
               floor_us, Micros(floor.median), options.floor_round_trips, 2 * floor_us);
 
-  // The core under test is this binary's own `core` subcommand, in a child process.
-  SpawnedCore core;
+  // Per-session info lines of an in-process core would interleave with the table.
+  if (spdlog::get_level() < spdlog::level::warn) spdlog::set_level(spdlog::level::warn);
+  std::unique_ptr<InProcessCore> in_process;
+  std::unique_ptr<SpawnedCore> spawned;
+  std::uint16_t port = 0;
+  if (options.core == "spawn") {
+    spawned = std::make_unique<SpawnedCore>();
+    port = spawned->port();
+  } else {
+    in_process = std::make_unique<InProcessCore>();
+    port = in_process->port();
+  }
+  std::printf("core: %s (net::CoreServer), 127.0.0.1:%u\n\n",
+              options.core == "spawn" ? "`rlbridge core` child process" : "in-process", static_cast<unsigned>(port));
   const ObservationSize small{5, 5}, large{50'000, 50'000};
-  const StepsFigure small_one = MeasureSteps(core.port(), 1, small, options.steps, options.warm_up);
-  const StepsFigure large_one = MeasureSteps(core.port(), 1, large, options.large_steps, options.warm_up / 10);
+  const StepsFigure small_one = MeasureSteps(port, 1, small, options.steps, options.warm_up);
+  const StepsFigure large_one = MeasureSteps(port, 1, large, options.large_steps, options.warm_up / 10);
   std::vector<StepsFigure> concurrent;
   for (int sessions : {1, 2, 4}) {
-    concurrent.push_back(MeasureSteps(core.port(), sessions, small, options.steps / 2, options.warm_up));
+    concurrent.push_back(MeasureSteps(port, sessions, small, options.steps / 2, options.warm_up));
   }
 
   std::printf("%-36s %8s %12s %12s %10s %10s\n", "through rlbridge core", "steps", "steps/s", "us/step", "ms/step",
@@ -90,6 +104,9 @@ void AddBenchCommand(CLI::App& root, int& exit_code) {
       ->check(CLI::Range(10, 1'000'000));
   command->add_option("--floor-round-trips", options->floor_round_trips, "8-byte ping-pongs for the floor")
       ->check(CLI::Range(100, 100'000'000));
+  command->add_option("--core", options->core, "where the core runs: in this process, or a spawned `rlbridge core`")
+      ->check(CLI::IsMember({"in-process", "spawn"}))
+      ->capture_default_str();
   command->callback([options, &exit_code] {
     try {
       exit_code = RunBench(*options);

@@ -17,6 +17,7 @@
 #include "codec/client/agent_client.h"
 #include "codec/client/environment_client.h"
 #include "codec/client/experiment.h"
+#include "codec/net/core_server.h"
 
 extern char** environ;
 
@@ -107,7 +108,8 @@ SpawnedCore::SpawnedCore() {
     const ssize_t n = left.count() > 0 && ::poll(&descriptor, 1, static_cast<int>(left.count())) > 0
                           ? ::read(stdout_fd_, chunk, sizeof chunk)
                           : -1;
-    if (n <= 0) throw std::runtime_error("`rlbridge core --port 0` did not print its port within 10 s");
+    if (n == 0) throw std::runtime_error("`rlbridge core --port 0` exited before printing its port (output: '" + seen + "')");
+    if (n < 0) throw std::runtime_error("`rlbridge core --port 0` did not print its port within 10 s");
     seen.append(chunk, static_cast<std::size_t>(n));
     if (auto at = seen.find(ready); at != std::string::npos && seen.find('\n', at) != std::string::npos) {
       port_ = static_cast<std::uint16_t>(std::stoul(seen.substr(at + ready.size())));
@@ -130,6 +132,19 @@ SpawnedCore::~SpawnedCore() {
   }
   drain_.join();
   ::close(stdout_fd_);
+}
+
+InProcessCore::InProcessCore() {
+  net::ServerOptions options;
+  options.port = 0;
+  server_ = std::make_unique<net::CoreServer>(options);
+  port_ = server_->bound_port();
+  thread_ = std::thread([this] { server_->Run(); });
+}
+
+InProcessCore::~InProcessCore() {
+  server_->Stop();
+  thread_.join();
 }
 
 StepsFigure MeasureSteps(std::uint16_t port, int sessions, ObservationSize size, int steps, int warm_up) {

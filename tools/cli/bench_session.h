@@ -6,8 +6,13 @@
 
 #include <chrono>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <thread>
+
+namespace rlbridge::net {
+class CoreServer;
+}
 
 namespace rlbridge::cli {
 
@@ -26,6 +31,21 @@ class SpawnedCore {
   int stdout_fd_ = -1;
   std::uint16_t port_ = 0;
   std::thread drain_;  // keeps reading the child's stdout so it never blocks on a full pipe
+};
+
+// net::CoreServer on an ephemeral loopback port, served on its own thread of this process.
+class InProcessCore {
+ public:
+  InProcessCore();
+  ~InProcessCore();  // Stop(), then joins the serving thread
+  InProcessCore(const InProcessCore&) = delete;
+  InProcessCore& operator=(const InProcessCore&) = delete;
+  std::uint16_t port() const { return port_; }
+
+ private:
+  std::unique_ptr<net::CoreServer> server_;
+  std::thread thread_;
+  std::uint16_t port_ = 0;
 };
 
 struct ObservationSize {
