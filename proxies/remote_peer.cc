@@ -141,20 +141,20 @@ void RemotePeer::Accept() {
          proxy_name_ + " on " + listen_address + ")";
   frames_ = wire::FrameDecoder(options_.limits);
   ReadHandshake(give_up_at, forever);
-  spdlog::info("{}: connected", who_);
+  spdlog::debug("{}: handshake read", who_);
 }
 
 void RemotePeer::ReadHandshake(Clock::time_point give_up_at, bool forever) {
   const std::string role = RoleText();
   std::optional<wire::Frame> frame;
   while (!(frame = frames_.Next())) {
-    if (frames_.failed()) Fail("its handshake does not decode: " + frames_.error().Describe(), "closed it");
+    if (frames_.failed()) Fail("its handshake does not decode: " + frames_.error().Describe(),
+                                  "is that program an RL-Glue " + role + "?");
     std::optional<std::chrono::milliseconds> left;
     if (!forever) left = std::max(std::chrono::milliseconds(0),
                                   std::chrono::duration_cast<std::chrono::milliseconds>(give_up_at - Clock::now()));
     if (!WaitReadable(sockets_->socket.native_handle(), left))
-      Fail("connected but sent no RL-Glue handshake within accept_timeout",
-           "closed it; is that program an RL-Glue " + role + "?");
+      Fail("connected but sent no RL-Glue handshake within accept_timeout", "is that program an RL-Glue " + role + "?");
     const std::span<std::uint8_t> space = frames_.Prepare(kReadChunk);
     boost::system::error_code error;
     const std::size_t received = sockets_->socket.read_some(asio::buffer(space.data(), space.size()), error);
@@ -164,7 +164,7 @@ void RemotePeer::ReadHandshake(Clock::time_point give_up_at, bool forever) {
   }
   wire::Connect handshake;
   if (auto parse_error = wire::Parse(*frame, options_.limits, handshake))
-    Fail("its handshake does not decode: " + parse_error->Describe(), "closed it");
+    Fail("its handshake does not decode: " + parse_error->Describe(), "is that program an RL-Glue " + role + "?");
   const std::optional<wire::Role> announced = wire::RoleFromConnectionCode(handshake.connection_type);
   if (announced == remote_role_) return;
   const std::string got = announced ? "an RL-Glue " + std::string(wire::RoleName(*announced)) + " (handshake " +
@@ -172,7 +172,7 @@ void RemotePeer::ReadHandshake(Clock::time_point give_up_at, bool forever) {
                                     : "a handshake with connection type " + std::to_string(handshake.connection_type);
   const std::string other_proxy = remote_role_ == wire::Role::kAgent ? "--env rlglue" : "--agent rlglue";
   Fail("connected as " + got + ", but " + proxy_name_ + " waits for an RL-Glue " + role,
-       "closed it; connect an RL-Glue " + role + " program to this port" +
+       "connect an RL-Glue " + role + " program to this port" +
            (announced == wire::Role::kExperiment ? std::string(" (an experiment program needs `rlbridge core`)")
             : announced                           ? " (a remote " + std::string(wire::RoleName(*announced)) +
                                                         " needs " + other_proxy + ")"
@@ -231,12 +231,10 @@ void RemotePeer::FailUndecodable(wire::Code request, const wire::Error& error) {
   Fail("its reply to " + wire::DescribeCode(wire::ToInt(request)) + " does not decode: " + error.Describe());
 }
 
-void RemotePeer::Fail(const std::string& what, const std::string& next) {
+void RemotePeer::Fail(const std::string& what, const std::string& fix) {
   Close();
-  throw std::runtime_error(who_ + ": " + what + "; " +
-                           (next.empty() ? "connection closed, the run ends with the reports written so far; check "
-                                           "the remote " + RoleText() + " program and start the run again"
-                                         : next));
+  throw std::runtime_error(who_ + ": " + what + "; connection closed, the run ends with the reports written so far; " +
+                           (fix.empty() ? "check the remote " + RoleText() + " program and start the run again" : fix));
 }
 
 void RemotePeer::Terminate() {

@@ -93,9 +93,10 @@ class RemotePeer {
   wire::Role remote_role() const { return remote_role_; }
   const PeerOptions& options() const { return options_; }
 
-  // Closes the connection and throws std::runtime_error "<who>: <what>; <next>". The default `next`
-  // says the run ends with the reports written so far and the remote should be checked.
-  [[noreturn]] void Fail(const std::string& what, const std::string& next = {});
+  // Closes the connection and throws std::runtime_error "<who>: <what>; <consequence>; <fix>". The
+  // consequence is that the run ends with the reports written so far; `fix` defaults to checking
+  // the remote program.
+  [[noreturn]] void Fail(const std::string& what, const std::string& fix = {});
 
  private:
   struct Sockets;

@@ -69,9 +69,8 @@ void RLGlueAgent<S, A>::Connect() {
   frozen_ = false;
   hello_reply_ = ExchangeMessage(FormatControlCommand({.verb = ControlVerb::kHello}));
   capabilities_ = ParseHelloReply(hello_reply_);
-  spdlog::info("{}: {} ({})", peer_.who(),
-               capabilities_ ? "an rlbridge peer" : "a stock RL-Glue agent, no rlbridge control messages",
-               hello_reply_);
+  spdlog::info("{}: connected; it answered '{}' to hello: {}", peer_.who(), hello_reply_,
+               capabilities_ ? "an rlbridge peer" : "a stock RL-Glue agent (no presentation, no seeding)");
   // Before kAgentInit, so whatever the remote draws while it initialises is reproducible too.
   if (Honours(ControlVerb::kSeed) && this->BoundRng() != nullptr)
     SendControl(ControlVerb::kSeed, DrawSeed(*this->BoundRng()));
@@ -119,7 +118,8 @@ const Action<A>& RLGlueAgent<S, A>::TakeAction(wire::Code code, const wire::Abst
   if (!CopyValues<A>(action, action_dimensionality_, /*chars_allowed=*/false, action_)) {
     peer_.Fail("answered " + wire::DescribeCode(wire::ToInt(code)) + " with an action of " +
                DescribeContents(action) + ", but the task spec it was given declares " +
-               DescribeNeed<A>(action_dimensionality_) + " and nothing else; fix the remote agent's actions");
+               DescribeNeed<A>(action_dimensionality_) + " and nothing else",
+               "make the remote agent answer with actions of the declared types and count");
   }
   return action_;
 }

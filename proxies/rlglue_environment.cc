@@ -52,9 +52,8 @@ void RLGlueEnvironment<S, A>::Connect() const {
 
   const std::string hello_reply = ExchangeMessage(FormatControlCommand({.verb = ControlVerb::kHello}));
   const auto capabilities = ParseHelloReply(hello_reply);
-  spdlog::info("{}: {} ({})", peer_.who(),
-               capabilities ? "an rlbridge peer" : "a stock RL-Glue environment, no rlbridge control messages",
-               hello_reply);
+  spdlog::info("{}: connected; it answered '{}' to hello: {}", peer_.who(), hello_reply,
+               capabilities ? "an rlbridge peer" : "a stock RL-Glue environment (no seeding)");
   // Before kEnvInit, so whatever the remote draws while it initialises is reproducible too.
   if (Lists(capabilities, ControlVerb::kSeed) && this->BoundRng() != nullptr) {
     const std::string command = FormatControlCommand({.verb = ControlVerb::kSeed, .seed = DrawSeed(*this->BoundRng())});
@@ -73,25 +72,25 @@ void RLGlueEnvironment<S, A>::Connect() const {
     peer_.Fail("answered kEnvInit with " + QuoteTaskSpec(task_spec_text_) + ", which is not a Task Spec 3.0 (" +
                    (other->version ? "VERSION " + *other->version : std::string("no VERSION word")) +
                    "); rlbridge reads the spaces from 'VERSION RL-Glue-3.0 ...'",
-               "connection closed; make the remote environment answer env_init with a Task Spec 3.0");
+               "make the remote environment answer env_init with a Task Spec 3.0");
   }
   if (const auto* error = std::get_if<taskspec::ParseError>(&parsed)) {
     peer_.Fail("its task spec " + QuoteTaskSpec(task_spec_text_) + " does not parse: " + error->Message(),
-               "connection closed; fix the remote environment's task spec");
+               "fix the remote environment's task spec");
   }
   const auto& spec = std::get<taskspec::TaskSpec>(parsed);
   const ProblemType needed = ProblemTypeOf<S, A>();
   if (!FitsProblemType(spec, needed)) {
     peer_.Fail("its task spec declares " + DescribeShape(spec) + ", which is not the " + needed.Name() +
                    " problem this run was built for",
-               "connection closed; pick an agent of the remote environment's problem type (int states need "
+               "pick an agent of the remote environment's problem type (int states need "
                "OBSERVATIONS INTS only, double states DOUBLES only; likewise ACTIONS)");
   }
   try {
     description_ = DescriptionFromTaskSpec<S, A>(spec, kProxyName);
   } catch (const TaskSpecMismatch& mismatch) {
     peer_.Fail(std::string("its task spec cannot be used: ") + mismatch.what(),
-               "connection closed; fix the remote environment's task spec");
+               "fix the remote environment's task spec");
   }
 }
 
@@ -113,7 +112,8 @@ void RLGlueEnvironment<S, A>::TakeObservation(wire::Code code, const wire::Abstr
   if (!(terminal && empty) && !CopyValues<S>(observation, dimensionality, /*chars_allowed=*/true, this->current_state_)) {
     peer_.Fail("answered " + wire::DescribeCode(wire::ToInt(code)) + " with an observation of " +
                DescribeContents(observation) + ", but its task spec declares " + DescribeNeed<S>(dimensionality) +
-               " (chars are ignored)");
+               " (chars are ignored)",
+               "make the remote environment send observations of the declared types and count");
   }
   this->current_state_.SetTerminal(terminal);
 }
