@@ -19,6 +19,10 @@ target_link_libraries(rlbridge PRIVATE rlbridge_runs rlbridge_config rlbridge_re
 # `rlbridge bench`: the loopback floor and steps/s through the core, with codec/client peers.
 target_sources(rlbridge PRIVATE cli/bench_command.cc cli/bench_loopback.cc cli/bench_session.cc)
 target_link_libraries(rlbridge PRIVATE rlbridge_client rlbridge_net)
+# `rlbridge serve-agent`, `serve-env` and `experiment`: native components and an experiment program
+# as RL-Glue clients of any core.
+target_sources(rlbridge PRIVATE cli/connection_flags.cc cli/serve_commands.cc cli/experiment_command.cc)
+target_link_libraries(rlbridge PRIVATE rlbridge_proxies rlbridge_client rlbridge_reporting)
 # `rlbridge core`: the RL-Glue core over codec/net (CoreServer).
 target_sources(rlbridge PRIVATE cli/core_command.cc)
 target_link_libraries(rlbridge PRIVATE rlbridge_net)

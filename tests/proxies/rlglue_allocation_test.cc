@@ -1,0 +1,128 @@
+// The proxies must not allocate per step once warm (RemotePeer's reused frame buffer, one reply slot
+// per request kind, the encoder's grown buffer): a counting global operator new around warm steps,
+// episode boundaries included. Only the loop thread is counted; the scripted remote on its own
+// thread may allocate as it likes. Own test binary because it replaces operator new.
+#include <cstdlib>
+#include <memory>
+#include <new>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/experiment.h"
+#include "proxies/rlglue_agent.h"
+#include "proxies/rlglue_environment.h"
+#include "tests/proxies/proxy_test_components.h"
+#include "tests/proxies/remote_scripts.h"
+#include "tests/proxies/scripted_remote.h"
+
+namespace {
+thread_local bool counting = false;
+long allocations = 0;  // written only by the thread that counts
+}  // namespace
+
+// These replace the global operators, so free() does match the malloc() in operator new; GCC's
+// -Wmismatched-new-delete cannot see that once std::allocator's calls are inlined.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+void* operator new(std::size_t size) {
+  if (counting) ++allocations;
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return operator new(size); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#pragma GCC diagnostic pop
+
+namespace rlbridge::proxies {
+namespace {
+
+using testing::Corridor;
+
+// Counts the loop thread's allocations from warm step `from` to step `to`.
+class AllocationWindow final : public ExperimentObserver {
+ public:
+  AllocationWindow(const ReportedValues& values, long from, long to)
+      : total_steps_(values.Find("total_steps")), from_(from), to_(to) {}
+  void StepDone() override {
+    const long step = static_cast<long>(*total_steps_->read());
+    if (step == from_) allocations = 0, counting = true;
+    if (step == to_) counting = false;
+  }
+
+ private:
+  const ReportedValue* total_steps_;
+  long from_, to_;
+};
+
+// A native agent that allocates nothing: always action 1.
+class StepRight final : public Agent<int, int> {
+ public:
+  StepRight() { action_.SetSingleValue(1); }
+  void ExperimentStarted(const EnvironmentDescription<int, int>&) override {}
+  const Action<int>& GetActionWhenLearning(const State<int>&) override { return action_; }
+  const Action<int>& GetActionWhenNotLearning(const State<int>&) override { return action_; }
+
+ private:
+  Action<int> action_;
+};
+
+const std::vector<std::pair<std::string, std::string>> kParameters = {
+    {"experiment.episodes", "0"}, {"experiment.total_steps", "3000"}, {"experiment.steps_per_episode", "40"}};
+
+TEST(RLGlueAllocationTest, AgentProxyDoesNotAllocateInWarmSteps) {
+  auto proxy = std::make_unique<RLGlueAgent<int, int>>();
+  proxy->Parameters().Find("port")->SetText("0");
+  const std::uint16_t port = proxy->Listen();
+  // Corridor of 25: episodes end terminally (kAgentEnd) and by the 40-step limit (cut off).
+  Experiment<int, int> experiment(std::move(proxy), std::make_unique<Corridor<int, int>>(25),
+                                  ExperimentConfig{.seed = 3, .parameters = kParameters});
+  std::vector<std::string> lines;
+  std::string task_spec;
+  testing::ScriptedAgent remote(port, wire::Role::kAgent,
+                                [&](testing::ScriptedAgent& r) { testing::ServeAsAgent<int>(r, lines, task_spec); });
+  AllocationWindow window(*experiment.Source("experiment"), 500, 2500);
+  ExperimentObserver* observers[] = {&window};
+
+  const RunResult result = experiment.Run(observers);
+  remote.Join();
+
+  ASSERT_EQ(result.outcome, RunResult::Outcome::kCompleted) << result.error;
+  EXPECT_EQ(allocations, 0);
+}
+
+TEST(RLGlueAllocationTest, EnvironmentProxyDoesNotAllocateInWarmSteps) {
+  auto proxy = std::make_unique<RLGlueEnvironment<int, int>>();
+  proxy->Parameters().Find("port")->SetText("0");
+  const std::uint16_t port = proxy->Listen();
+  Experiment<int, int> experiment(std::make_unique<StepRight>(), std::move(proxy),
+                                  ExperimentConfig{.seed = 3, .parameters = kParameters});
+  testing::EnvironmentScriptOptions script{
+      .task_spec = "VERSION RL-Glue-3.0 PROBLEMTYPE episodic DISCOUNTFACTOR 1 OBSERVATIONS INTS (0 25) CHARCOUNT 1 "
+                   "ACTIONS INTS (0 1) REWARDS (-1 -1)",
+      .length = 25,
+      .observe = [](int position) {
+        wire::AbstractType observation;
+        observation.ints = {position};
+        observation.chars = "c";
+        return observation;
+      }};
+  std::vector<std::string> lines;
+  testing::ScriptedEnvironment remote(
+      port, wire::Role::kEnvironment, [&](testing::ScriptedEnvironment& r) { testing::ServeAsEnvironment(r, lines, script); });
+  AllocationWindow window(*experiment.Source("experiment"), 500, 2500);
+  ExperimentObserver* observers[] = {&window};
+
+  const RunResult result = experiment.Run(observers);
+  remote.Join();
+
+  ASSERT_EQ(result.outcome, RunResult::Outcome::kCompleted) << result.error;
+  EXPECT_EQ(allocations, 0);
+}
+
+}  // namespace
+}  // namespace rlbridge::proxies
