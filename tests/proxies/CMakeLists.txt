@@ -1,4 +1,29 @@
 # proxies tests: one rlbridge_add_test per binary.
+rlbridge_add_test(proxies_control_messages_tests
+  SOURCES control_messages_test.cc
+  LIBS rlbridge_proxies LABELS unit)
+rlbridge_add_test(proxies_description_taskspec_tests
+  SOURCES description_taskspec_test.cc
+  LIBS rlbridge_proxies LABELS unit)
+rlbridge_add_test(proxies_serve_adapter_tests
+  SOURCES serve_agent_test.cc serve_environment_test.cc
+  LIBS rlbridge_proxies rlbridge_agents rlbridge_environments LABELS unit)
+# Own binary: it replaces the global operator new to count allocations.
+rlbridge_add_test(proxies_serve_allocation_tests
+  SOURCES serve_allocation_test.cc
+  LIBS rlbridge_proxies rlbridge_agents rlbridge_environments LABELS unit)
+# The served agent through codec/client's real socket loop, against an in-test acceptor.
+rlbridge_add_test(proxies_serve_socket_tests
+  SOURCES serve_socket_test.cc
+  LIBS rlbridge_proxies rlbridge_agents rlbridge_environments Boost::system LABELS net)
+# Whole processes: rlbridge core, serve-env, serve-agent / the Python agent, experiment.
+rlbridge_add_test(proxies_serve_process_tests
+  SOURCES serve_process_test.cc
+  LIBS rlbridge_net_test_support LABELS net)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+target_compile_definitions(proxies_serve_process_tests PRIVATE RLBRIDGE_PYTHON="${Python3_EXECUTABLE}"
+  RLBRIDGE_PYTHON_PEER="${PROJECT_SOURCE_DIR}/tests/python/rlglue_peer.py")
+add_dependencies(proxies_serve_process_tests rlbridge)
 # The rlglue proxies (RLGlueAgent / RLGlueEnvironment) against scripted remotes on loopback.
 rlbridge_add_test(proxies_rlglue_agent_tests
   SOURCES rlglue_agent_test.cc
