@@ -1,6 +1,6 @@
 // Messages as one line of text for logs and `rlbridge decode`:
 //   AgentStep reward=0 observation{ints=[1]}
-//   EnvInitTaskSpec task_spec='VERSION RL-Glue-3.0 PROBLEMTYPE episodic DISCOUNTFACTOR 1...'(175 bytes)
+//   EnvInitTaskSpec task_spec='VERSION RL-Glue-3.0 PROBLEMTYPE episodic DISCOUNTFACTOR 1.0 ...'(175 bytes)
 // Long arrays and strings are abbreviated; empty arrays of an abstract type are left out.
 #pragma once
 
