@@ -72,6 +72,7 @@ class AgentProbe {
   }
 
   const AbstractType& last_action() const { return last_action_; }
+  bool closed() const { return session_.last_received().kind == Received::Kind::kClosed; }
 
  private:
   std::optional<std::string> CheckAction(const AbstractType& action, const std::string& request) {
@@ -109,7 +110,10 @@ std::vector<Check> AgentChecks(AgentProbe& probe, ProbeSession& session) {
   std::vector<Check> checks;
   checks.push_back({"agent_init", [&probe] {
     const std::string text = probe.SpecText();
-    if (auto failure = probe.Init(text)) return Fail(*failure);
+    if (auto failure = probe.Init(text))
+      return Fail(*failure + (probe.closed() ? "; an agent that cannot serve this task spec's types closes here, so "
+                                                "try a --task-spec with the types it supports"
+                                              : ""));
     return Pass("sent kAgentInit (4) with the task spec " + QuoteText(text, 60) + "; answered 4 with an empty payload");
   }});
   checks.push_back({"agent_start", [&probe, &observations] {

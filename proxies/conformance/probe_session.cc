@@ -135,9 +135,9 @@ std::vector<Check> MessageChecks(ProbeSession& session, const std::string& reque
     std::string after;
     if (auto failure = ask("ping", after))
       return Fail("the ASCII message after the UTF-8 one is out of step: " + *failure + kJavaHint);
-    return Pass("sent " + sent + "; answered " + QuoteText(answer) + " (" + Bytes(answer.size()) + ", valid UTF-8" +
-                (IsAscii(answer) ? "; all ASCII, so its encoding of non-ASCII replies was not exercised" : "") +
-                "); the next message was still in step");
+    return Pass("sent " + sent + "; answered " + QuoteText(answer) + ", valid UTF-8" +
+                (IsAscii(answer) ? " (all ASCII, so its encoding of non-ASCII replies was not exercised)" : "") +
+                "; the next message was still in step");
   }});
   return checks;
 }

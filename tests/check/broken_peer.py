@@ -9,6 +9,7 @@ that fault fails and says why:
   hang-on-step     agent: never answers kAgentStep (waits until the checker closes)
   terminal-two     environment: answers every kEnvStep with terminal = 2
   unknown-code     experiment: sends RL_init, then a frame with the undefined code 99
+  step-first       experiment: RL_init, RL_step (no RL_start: legal but senseless), RL_cleanup
 """
 import argparse
 import socket
@@ -18,7 +19,7 @@ import sys
 AGENT_CONNECTION, ENV_CONNECTION, EXPERIMENT_CONNECTION = 2, 3, 1
 AGENT_INIT, AGENT_START, AGENT_STEP, AGENT_END, AGENT_CLEANUP, AGENT_MESSAGE = 4, 5, 6, 7, 8, 10
 ENV_INIT, ENV_START, ENV_STEP, ENV_CLEANUP, ENV_MESSAGE = 11, 12, 13, 14, 19
-RL_INIT, RL_TERM = 20, 35
+RL_INIT, RL_STEP, RL_CLEANUP, RL_TERM = 20, 22, 23, 35
 
 
 def frame(code: int, payload: bytes = b"") -> bytes:
@@ -97,14 +98,19 @@ def serve(sock: socket.socket, mode: str, role_code: int) -> int:
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("mode", choices=("wrong-step-code", "java-utf16", "hang-on-step", "terminal-two",
-                                         "unknown-code"))
+                                         "unknown-code", "step-first"))
     parser.add_argument("--port", type=int, required=True)
     args = parser.parse_args()
-    role_code = {"terminal-two": ENV_CONNECTION, "unknown-code": EXPERIMENT_CONNECTION}.get(args.mode,
-                                                                                           AGENT_CONNECTION)
+    role_code = {"terminal-two": ENV_CONNECTION, "unknown-code": EXPERIMENT_CONNECTION,
+                 "step-first": EXPERIMENT_CONNECTION}.get(args.mode, AGENT_CONNECTION)
     # The checker is already listening when it prints its port, so one connect suffices.
     sock = socket.create_connection(("127.0.0.1", args.port))
     sock.sendall(frame(role_code))
+    if args.mode == "step-first":
+        for code in (RL_INIT, RL_STEP, RL_CLEANUP):
+            sock.sendall(frame(code))
+            recv_frame(sock)
+        return 0
     if role_code == EXPERIMENT_CONNECTION:
         sock.sendall(frame(RL_INIT))
         recv_frame(sock)

@@ -59,7 +59,7 @@ TEST(CheckAgent, PythonRandomAgentPassesEveryCheck) {
   // The Python peer echoes messages, so its UTF-8 replies are exercised, and it answers kRLTerm as the C codec does.
   ExpectRow(run, "agent_message UTF-8", "PASS", "valid UTF-8");
   ExpectRow(run, "kRLTerm answer", "PASS", "answered 35, 0");
-  EXPECT_EQ(run.report["checks"].size(), 18u) << run.Table();
+  EXPECT_EQ(run.report["checks"].size(), 17u) << run.Table();
 }
 
 TEST(CheckEnvironment, PythonChainEnvironmentPassesEveryCheck) {
@@ -153,6 +153,15 @@ TEST(CheckExperiment, UndefinedRequestCodeFails) {
   EXPECT_EQ(run.exit_code, 1) << run.Table();
   ExpectRow(run, "codes defined", "FAIL", "99");
   ExpectRow(run, "commands exercised", "PASS", "kRLInit x1");
+}
+
+TEST(CheckExperiment, StepBeforeStartIsAWarningNotAFailure) {
+  const CheckRun run = RunCheck("experiment", {}, [](std::uint16_t port) { return Broken("step-first", port); });
+  ExpectNoFailure(run);
+  ASSERT_EQ(run.report["notes"].size(), 1u) << run.report.dump(2);
+  EXPECT_NE(run.report["notes"][0].get<std::string>().find("warning: RL_step with no episode in progress"),
+            std::string::npos)
+      << run.report.dump(2);
 }
 
 TEST(CheckAgent, EnvironmentConnectingToAnAgentCheckFailsTheHandshake) {
