@@ -17,8 +17,10 @@ target_compile_definitions(rlbridge PRIVATE RLBRIDGE_SHARED_DIR="${RLBRIDGE_SHAR
 target_link_libraries(rlbridge PRIVATE rlbridge_runs rlbridge_config rlbridge_reporting rlbridge_agents
                                        rlbridge_environments rlbridge_core)
 # `rlbridge bench`: the loopback floor and steps/s through the core, with codec/client peers.
+# The proxy path's measurement lives in bench/ so tests can run it too.
+add_subdirectory(bench)
 target_sources(rlbridge PRIVATE cli/bench_command.cc cli/bench_loopback.cc cli/bench_session.cc)
-target_link_libraries(rlbridge PRIVATE rlbridge_client rlbridge_net)
+target_link_libraries(rlbridge PRIVATE rlbridge_client rlbridge_net rlbridge_proxy_bench)
 # `rlbridge serve-agent`, `serve-env` and `experiment`: native components and an experiment program
 # as RL-Glue clients of any core.
 target_sources(rlbridge PRIVATE cli/connection_flags.cc cli/serve_commands.cc cli/experiment_command.cc)

@@ -1,10 +1,13 @@
 // rlbridge bench: how close a step through `rlbridge core` comes to the physical floor of the
 // machine. Measures, in one run on loopback: the round trip of a bare 8-byte ping-pong (the
-// floor), RL_steps per second with small (5 ints + 5 doubles) and 600 KB (50,000 ints + 50,000
-// doubles) observations, and aggregate steps/s with 1, 2 and 4 concurrent sessions.
+// floor), steps per second inside RL_episode with small (5 ints + 5 doubles) and 600 KB (50,000
+// ints + 50,000 doubles) observations, aggregate steps/s with 1, 2 and 4 concurrent sessions, and
+// the proxy path (the native loop driving a remote agent through RLGlueAgent).
 //
-// An RL_step costs at least two round trips through any core (experiment -> core -> env and
-// back, then core -> agent and back), so each step figure is compared with 2 x floor.
+// A step of RL_episode costs at least two round trips through any core (core -> env and back,
+// then core -> agent and back; the experiment waits for the whole episode), so each step figure
+// is compared with 2 x floor. A proxy step is one round trip (kAgentStep and its action), so it is
+// compared with the one-round-trip floor measured by the proxy bench itself.
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -14,6 +17,7 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include "tools/bench/proxy_bench.h"
 #include "tools/cli/bench_loopback.h"
 #include "tools/cli/bench_session.h"
 #include "tools/cli/command.h"
@@ -27,6 +31,7 @@ struct BenchOptions {
   int steps = 20'000;       // small observations, per session
   int large_steps = 400;    // 600 KB observations
   int warm_up = 200;
+  int proxy_steps = 20'000;  // native loop -> RLGlueAgent -> remote agent
   std::string core = "in-process";  // or "spawn": this binary's `core` subcommand in a child process
 };
 
@@ -78,6 +83,13 @@ int RunBench(const BenchOptions& options) {
     PrintRow(label.c_str(), figure, floor_us, false);
   }
 
+  const bench::ProxyBenchResult proxy = bench::MeasureProxyPath(options.proxy_steps);
+  std::printf("\nproxy path: native loop (ring env) -> RLGlueAgent -> remote agent on loopback\n");
+  std::printf("  %lld steps: %.0f steps/s (%.2f us/step); same-size frame ping-pong floor %.0f round trips/s "
+              "(%.2f us); ratio %.2f\n",
+              static_cast<long long>(proxy.steps), proxy.proxy_steps_per_second, 1e6 / proxy.proxy_steps_per_second,
+              proxy.floor_round_trips_per_second, 1e6 / proxy.floor_round_trips_per_second, proxy.ratio);
+
   const double small_ratio = small_one.MicrosecondsPerStep() / (2 * floor_us);
   const double large_ms = large_one.MicrosecondsPerStep() / 1e3;
   const double scaling = concurrent[1].StepsPerSecond() / concurrent[0].StepsPerSecond();
@@ -87,6 +99,7 @@ int RunBench(const BenchOptions& options) {
   std::printf("  600 KB step under 1.5 ms:          %.3f ms  %s\n", large_ms, large_ms < 1.5 ? "met" : "NOT met");
   std::printf("  2 sessions >= 1.6 x one:           %.2fx  %s   (4 sessions: %.2fx)\n", scaling,
               scaling >= 1.6 ? "met" : "NOT met", scaling4);
+  std::printf("  proxy step <= 1.2 x one round trip: %.2fx  %s\n", proxy.ratio, proxy.ratio <= 1.2 ? "met" : "NOT met");
   std::printf("(per-session us/step with k sessions = k / aggregate steps/s; machine has %u hardware threads)\n",
               std::thread::hardware_concurrency());
   return 0;
@@ -95,13 +108,15 @@ int RunBench(const BenchOptions& options) {
 void AddBenchCommand(CLI::App& root, int& exit_code) {
   auto options = std::make_shared<BenchOptions>();
   CLI::App* command = root.add_subcommand(
-      "bench", "Measure the loopback round-trip floor and RL_steps/s through `rlbridge core` (small and 600 KB "
-               "observations, 1/2/4 concurrent sessions)");
-  command->add_option("--steps", options->steps, "timed RL_steps with small observations (per session: half each "
+      "bench", "Measure the loopback round-trip floor, steps/s through `rlbridge core` (small and 600 KB "
+               "observations, 1/2/4 concurrent sessions) and the RLGlueAgent proxy path");
+  command->add_option("--steps", options->steps, "timed steps with small observations (per session: half each "
                                                  "for the 1/2/4-session runs)")
       ->check(CLI::Range(100, 10'000'000));
-  command->add_option("--large-steps", options->large_steps, "timed RL_steps with 600 KB observations")
+  command->add_option("--large-steps", options->large_steps, "timed steps with 600 KB observations")
       ->check(CLI::Range(10, 1'000'000));
+  command->add_option("--proxy-steps", options->proxy_steps, "timed steps of the RLGlueAgent proxy path")
+      ->check(CLI::Range(1'000, 100'000'000));
   command->add_option("--floor-round-trips", options->floor_round_trips, "8-byte ping-pongs for the floor")
       ->check(CLI::Range(100, 100'000'000));
   command->add_option("--core", options->core, "where the core runs: in this process, or a spawned `rlbridge core`")

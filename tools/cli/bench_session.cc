@@ -187,12 +187,14 @@ StepsFigure MeasureSteps(std::uint16_t port, int sessions, ObservationSize size,
     threads.emplace_back([&, s = session.get()] {
       bool arrived = false;
       try {
+        // RL_episode(n) runs RL_start and then n - 1 env steps inside the core (PROTOCOL.md §6) on
+        // this never-terminal environment, so the experiment is out of the timed loop: each step is
+        // the core's two round trips, env then agent.
         s->experiment.Init();
-        s->experiment.Start();
-        for (int i = 0; i < warm_up; ++i) s->experiment.Step();
+        s->experiment.Episode(static_cast<std::uint32_t>(warm_up) + 1);
         arrived = true;
         start_line.arrive_and_wait();
-        for (int i = 0; i < steps; ++i) s->experiment.Step();
+        s->experiment.Episode(static_cast<std::uint32_t>(steps) + 1);
         const auto now = Clock::now();
         std::lock_guard lock(finish_mutex);
         last_finish = std::max(last_finish, now);

@@ -55,15 +55,15 @@ struct ObservationSize {
 
 struct StepsFigure {
   int sessions = 1;
-  std::int64_t steps = 0;             // timed RL_steps over all sessions
+  std::int64_t steps = 0;             // timed env+agent steps (inside RL_episode) over all sessions
   std::chrono::nanoseconds elapsed{0};  // wall time from the common start to the last session's end
   double StepsPerSecond() const { return steps / (static_cast<double>(elapsed.count()) * 1e-9); }
   // Per step of one session: with k sessions in parallel each step takes k / (aggregate steps/s).
   double MicrosecondsPerStep() const { return 1e6 * sessions / StepsPerSecond(); }
 };
 
-// Runs `sessions` sessions at once, each doing `warm_up` untimed then `steps` timed RL_steps in
-// one endless episode. Throws std::runtime_error with the first client error.
+// Runs `sessions` sessions at once, each doing `warm_up` untimed then `steps` timed steps, each
+// batch as one RL_episode of a never-terminal environment. Throws std::runtime_error with the first client error.
 StepsFigure MeasureSteps(std::uint16_t port, int sessions, ObservationSize size, int steps, int warm_up);
 
 }  // namespace rlbridge::cli
