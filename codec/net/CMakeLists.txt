@@ -17,3 +17,8 @@ add_library(rlbridge_net
 )
 target_link_libraries(rlbridge_net PUBLIC rlbridge_relay rlbridge_codec Boost::system Threads::Threads
                                    PRIVATE spdlog::spdlog)
+if(RLBRIDGE_SANITIZE MATCHES "thread")
+  # GCC cannot instrument the atomic_thread_fence in Boost.Asio's std_fenced_block and says so for
+  # every handler; the scheduler's mutex, which TSan does see, already orders handler memory.
+  target_compile_options(rlbridge_net PUBLIC -Wno-tsan)
+endif()

@@ -167,6 +167,7 @@ void Session::LeaveForming(Role role, const std::string& reason, PeerState state
 // ---- relaying
 
 void Session::OnFramesReady(Connection& connection) {
+  auto self = shared_from_this();  // a fault below may end the session and drop the owner's reference
   const auto role = RoleOf(connection);
   if (!role || state_ == State::kEnded) return;
   if (*role == Role::kExperiment) {
@@ -291,6 +292,7 @@ void Session::SampleStepLatency() {
 // ---- connection events
 
 void Session::OnPeerClosed(Connection& connection) {
+  auto self = shared_from_this();  // a fault below may end the session and drop the owner's reference
   const auto role = RoleOf(connection);
   if (!role || state_ == State::kEnded) return;
   if (state_ == State::kForming) {
@@ -307,6 +309,7 @@ void Session::OnPeerClosed(Connection& connection) {
 }
 
 void Session::OnConnectionFailed(Connection& connection, const std::string& what) {
+  auto self = shared_from_this();  // a fault below may end the session and drop the owner's reference
   const auto role = RoleOf(connection);
   if (!role || state_ == State::kEnded) return;
   if (state_ == State::kForming) {
@@ -318,6 +321,7 @@ void Session::OnConnectionFailed(Connection& connection, const std::string& what
 }
 
 void Session::OnDeadline(Connection& connection) {
+  auto self = shared_from_this();  // a fault below may end the session and drop the owner's reference
   const auto role = RoleOf(connection);
   if (!role || state_ != State::kRunning) return;
   PeerFault(*role, "sent no reply within " + Milliseconds(options_.reply_timeout) + " (reply timeout)" +

@@ -145,6 +145,14 @@ void AddCoreCommand(CLI::App& root, int& exit_code) {
   command->add_option("--max-count", flags->max_count,
                       "largest int/double/char count of one observation or action (the reference: 1000000)")
       ->capture_default_str();
+  command->footer(
+      "Sessions: a client whose handshake payload is 'session=<name>' joins the session of that name; any "
+      "other payload (reference codecs send none) joins the oldest forming anonymous session that lacks its "
+      "role, else starts a new one. A second agent or environment never replaces a live one: when named it is "
+      "rejected (kRLTerm, closed), when anonymous it forms the next session.\n"
+      "Faults (disconnect, deadline, unknown or mismatched code, cut frame, count over the limits) end only "
+      "that session: agent and environment get kRLTerm, the experiment is closed, and a warning names the "
+      "session, peer, role, address, message and reason.");
   command->callback([flags, &exit_code] { exit_code = RunCore(*flags); });
 }
 
