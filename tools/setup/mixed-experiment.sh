@@ -6,6 +6,7 @@
 #   rlbridge experiment        the experiment program (C++), printing learning progress
 # Every process is started here and stopped on exit, whatever happens. Usage:
 #   mixed-experiment.sh RLBRIDGE_BINARY [EPISODES]
+# The per-episode report goes to main-job-episodes.csv beside the binary's build folder.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 rlbridge=$1
@@ -43,11 +44,13 @@ pids+=($!)
 echo "main job: C++ grid environment and Python Q-learning agent connecting; $episodes episodes of at most 500 steps"
 echo "main job: the optimal return on this map is -19 (20 steps to the goal)"
 
-if ! "$rlbridge" experiment --port "$port" --episodes "$episodes" --max-steps 500; then
+report=$(cd "$(dirname "$rlbridge")/.." && pwd)/main-job-episodes.csv
+if ! "$rlbridge" experiment --port "$port" --episodes "$episodes" --max-steps 500 \
+       --report "file=$report,every=episode,columns=episode;episode_length;episode_return"; then
   echo "--- core log";        cat "$work/core.log"
   echo "--- environment log"; cat "$work/env.log"
   echo "--- agent log";       cat "$work/agent.log"
   echo "main job: the experiment failed"
   exit 1
 fi
-echo "main job: done"
+echo "main job: done; per-episode report in $report"
