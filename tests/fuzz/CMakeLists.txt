@@ -23,3 +23,6 @@ endfunction()
 
 rlbridge_add_fuzzer(fuzz_wire_decoder SOURCES fuzz_wire_decoder.cc)
 rlbridge_add_fuzzer(fuzz_taskspec SOURCES fuzz_taskspec.cc)
+
+# Everything tools/setup/test builds and runs for fuzzing.
+add_custom_target(fuzz_targets DEPENDS fuzz_wire_decoder fuzz_taskspec)

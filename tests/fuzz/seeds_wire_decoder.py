@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Writes a seed corpus for fuzz_wire_decoder from the reference wire transcripts.
 
-Usage: make_seeds.py OUT_DIR [TRACES_DIR]
-  TRACES_DIR defaults to ../shared/interop/traces beside the repository.
+Usage: seeds_wire_decoder.py SHARED_DIR OUT_DIR
+  reads SHARED_DIR/interop/traces (the calling convention of tools/setup/fuzz.sh).
 
 One file per distinct frame and one per connection direction (all its frames concatenated, plus
 the header of an INCOMPLETE frame when a peer died mid-frame). Each file starts with the fuzzer's
@@ -52,13 +52,13 @@ def write_seed(out_dir, control, data):
 
 
 def main(argv):
-    if len(argv) < 2:
+    if len(argv) != 3:
         print(__doc__, file=sys.stderr)
         return 2
-    out_dir = pathlib.Path(argv[1])
-    traces = pathlib.Path(argv[2]) if len(argv) > 2 else pathlib.Path(__file__).resolve().parents[3] / "shared/interop/traces"
+    traces = pathlib.Path(argv[1]) / "interop/traces"
+    out_dir = pathlib.Path(argv[2])
     if not traces.is_dir():
-        print(f"make_seeds.py: no traces at {traces}", file=sys.stderr)
+        print(f"seeds_wire_decoder.py: no traces at {traces}", file=sys.stderr)
         return 1
     out_dir.mkdir(parents=True, exist_ok=True)
     written = transcripts = 0
@@ -70,7 +70,7 @@ def main(argv):
             for frame in direction_frames:
                 written += write_seed(out_dir, FRAME_CONTROL, frame)
             written += write_seed(out_dir, STREAM_CONTROL, b"".join(direction_frames) + partial.get(direction, b""))
-    print(f"make_seeds.py: {written} seed files from {transcripts} transcripts in {out_dir}")
+    print(f"seeds_wire_decoder.py: {written} seed files from {transcripts} transcripts in {out_dir}")
     return 0
 
 
