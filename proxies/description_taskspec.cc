@@ -91,6 +91,36 @@ void FillNative(SpaceDescription<T>& space, const taskspec::Space& from) {
   }
 }
 
+// An int bound as a bound of a double dimension: here NEGINF and POSINF are real infinities.
+std::optional<double> IntBoundAsDouble(const Bound<std::int32_t>& bound) {
+  switch (bound.kind()) {
+    case Bound<std::int32_t>::Kind::kValue: return static_cast<double>(bound.value());
+    case Bound<std::int32_t>::Kind::kNegInf: return -std::numeric_limits<double>::infinity();
+    case Bound<std::int32_t>::Kind::kPosInf: return std::numeric_limits<double>::infinity();
+    case Bound<std::int32_t>::Kind::kUnspec: return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+// Observations that mix INTS and DOUBLES describe a double state: the int dimensions first, then
+// the double ones, the order of the abstract type on the wire (every int32 is exact in a double).
+// Native states have one element type, so this is how a (double, ·) agent reads such a task.
+template <class T>
+void FillNativeState(SpaceDescription<T>& space, const taskspec::Space& from) {
+  FillNative(space, from);
+  if constexpr (std::is_same_v<T, double>) {
+    const std::size_t ints = from.NumIntDimensions();
+    if (ints == 0) return;
+    std::vector<DimensionDescription<double>> widened(ints);
+    for (std::size_t i = 0; i < ints; ++i) {
+      const taskspec::IntRange range = from.IntDimension(i);
+      widened[i].min = IntBoundAsDouble(range.min);
+      widened[i].max = IntBoundAsDouble(range.max);
+    }
+    space.dimensions.insert(space.dimensions.begin(), widened.begin(), widened.end());
+  }
+}
+
 // ---- The stats word.
 
 void AppendNumberOrUnknown(std::string& out, const std::optional<double>& value) {
@@ -243,6 +273,12 @@ bool Fits(SpaceKind kind, ElementType type) {
          (kind == SpaceKind::kDoubles && type == ElementType::kDouble);
 }
 
+// States also take mixed observations, as doubles (FillNativeState); actions never mix, since an
+// agent's double action could not be split back into the ints and doubles the spec declares.
+bool FitsState(SpaceKind kind, ElementType type) {
+  return Fits(kind, type) || (kind == SpaceKind::kMixed && type == ElementType::kDouble);
+}
+
 std::string Count(std::size_t n, const char* type, const char* noun) {
   return std::to_string(n) + " " + type + " " + noun + (n == 1 ? "" : "s");
 }
@@ -263,6 +299,10 @@ std::optional<ElementType> DefiniteType(SpaceKind kind) {
   return std::nullopt;
 }
 
+std::optional<ElementType> StateType(SpaceKind kind) {
+  return kind == SpaceKind::kMixed ? std::optional(ElementType::kDouble) : DefiniteType(kind);
+}
+
 }  // namespace
 
 std::string QuoteTaskSpec(std::string_view text, std::size_t limit) {
@@ -272,13 +312,13 @@ std::string QuoteTaskSpec(std::string_view text, std::size_t limit) {
 
 std::string DescribeShape(const taskspec::TaskSpec& spec) {
   std::string text = DescribeSpace(spec.observations, "observation") + " and " + DescribeSpace(spec.actions, "action");
-  const auto state = DefiniteType(KindOf(spec.observations)), action = DefiniteType(KindOf(spec.actions));
+  const auto state = StateType(KindOf(spec.observations)), action = DefiniteType(KindOf(spec.actions));
   if (state && action) text += ", i.e. " + ProblemType{*state, *action}.Name();
   return text;
 }
 
 bool FitsProblemType(const taskspec::TaskSpec& spec, ProblemType problem_type) {
-  return Fits(KindOf(spec.observations), problem_type.state) && Fits(KindOf(spec.actions), problem_type.action);
+  return FitsState(KindOf(spec.observations), problem_type.state) && Fits(KindOf(spec.actions), problem_type.action);
 }
 
 template <class S, class A>
@@ -318,7 +358,7 @@ EnvironmentDescription<S, A> DescriptionFromTaskSpec(const taskspec::TaskSpec& s
 
   EnvironmentDescription<S, A> description;
   description.discount = spec.discount_factor;
-  FillNative(description.state, spec.observations);
+  FillNativeState(description.state, spec.observations);
   FillNative(description.action, spec.actions);
   description.reward.min = NativeBound<double>(spec.reward.min);
   description.reward.max = NativeBound<double>(spec.reward.max);

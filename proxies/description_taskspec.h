@@ -17,6 +17,10 @@
 //   average / std dev     in EXTRA, as one word (below); the word is absent when no average and no
 //                         standard deviation is known, so such specs read like any stock one.
 //   chars                 none are written; a CHARCOUNT read is ignored (natives have no chars).
+//   mixed observations    (spec -> native only) OBSERVATIONS with both INTS and DOUBLES describe a
+//                         double state: the int dimensions first, then the double ones, as the
+//                         abstract type carries them; int NEGINF/POSINF become -inf/+inf there.
+//                         Mixed ACTIONS fit no native agent (its action could not be split back).
 //
 // The EXTRA word (one token, no spaces, first in EXTRA; other EXTRA text follows it, kept verbatim):
 //   rlbridge:stats=OBSERVATIONS|ACTIONS|REWARD

@@ -109,7 +109,7 @@ void RLGlueEnvironment<S, A>::TakeObservation(wire::Code code, const wire::Abstr
   }
   const std::size_t dimensionality = description_->state.Dimensionality();
   const bool empty = observation.ints.empty() && observation.doubles.empty();
-  if (!(terminal && empty) && !CopyValues<S>(observation, dimensionality, /*chars_allowed=*/true, this->current_state_)) {
+  if (!(terminal && empty) && !CopyObservation<S>(observation, dimensionality, this->current_state_)) {
     peer_.Fail("answered " + wire::DescribeCode(wire::ToInt(code)) + " with an observation of " +
                DescribeContents(observation) + ", but its task spec declares " + DescribeNeed<S>(dimensionality) +
                " (chars are ignored)",

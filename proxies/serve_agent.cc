@@ -64,9 +64,10 @@ template <class S, class A>
 void ServedAgent<S, A>::ReadObservation(const wire::AbstractType& observation, State<S>& into,
                                         const char* request) const {
   // Without a task spec the size is whatever arrives, as long as it is of S's type.
-  const std::size_t own = std::is_same_v<S, int> ? observation.ints.size() : observation.doubles.size();
+  const std::size_t own = std::is_same_v<S, int> ? observation.ints.size()
+                                                 : observation.ints.size() + observation.doubles.size();
   const std::size_t expected = state_dimensions_.value_or(own);
-  if (!CopyValues<S>(observation, expected, /*chars_allowed=*/true, into))
+  if (!CopyObservation<S>(observation, expected, into))
     throw std::runtime_error(name_ + ": " + request + " observation has " + DescribeContents(observation) +
                              "; it needs " + DescribeNeed<S>(expected) + " (the task spec's observations)");
   into.SetTerminal(false);
@@ -208,6 +209,10 @@ ProblemType AgentServer::ChooseProblemType(std::string_view task_spec) const {
   for (const ProblemType& type : registered)
     if (FitsProblemType(*spec, type)) fitting.push_back(type);
   if (fitting.size() == 1) return fitting.front();
+  // A later agent_init whose spec fits several types (e.g. no observations at all) keeps the type
+  // of the session's earlier agent_init, rather than stopping a session that was going well.
+  for (const ProblemType& type : fitting)
+    if (chosen_ && type == *chosen_) return type;
   if (fitting.empty())
     throw TaskSpecMismatch(options_.name + " needs " + ProblemTypeList(registered) + " but the task spec has " +
                            DescribeShape(*spec) + ": " + QuoteTaskSpec(task_spec));

@@ -60,4 +60,20 @@ bool CopyValues(const wire::AbstractType& from, std::size_t dimensionality, bool
   return true;
 }
 
+// An observation into a native state: as CopyValues, except that a double state also takes the
+// ints, first and converted, as a task spec with mixed observations describes it
+// (description_taskspec.h); chars are left out.
+template <class T>
+bool CopyObservation(const wire::AbstractType& from, std::size_t dimensionality, ValueVector<T>& into) {
+  if constexpr (std::is_same_v<T, int>) {
+    return CopyValues<int>(from, dimensionality, /*chars_allowed=*/true, into);
+  } else {
+    if (from.ints.size() + from.doubles.size() != dimensionality) return false;
+    into.Resize(dimensionality);
+    const auto after_ints = std::copy(from.ints.begin(), from.ints.end(), into.Values().begin());
+    std::copy(from.doubles.begin(), from.doubles.end(), after_ints);
+    return true;
+  }
+}
+
 }  // namespace rlbridge::proxies

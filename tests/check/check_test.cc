@@ -89,9 +89,18 @@ TEST(CheckExperiment, PythonEpisodesWithTermEndsWithTerm) {
 
 // ---- Our own daemons.
 
+// The default task spec mixes int and double observations: a served agent reads them as a double
+// state (ints first), so the (double state, int action) random agent takes the whole battery.
+TEST(CheckAgent, ServeAgentRandomPassesTheDefaultBattery) {
+  const CheckRun run =
+      RunCheck("agent", {}, [](std::uint16_t port) { return Rlbridge({"serve-agent", "random"}, port); });
+  ExpectNoFailure(run);
+  ExpectRow(run, "extreme ints in observations", "PASS", "");
+  ExpectRow(run, "600 KB observation", "PASS", "");
+}
+
 TEST(CheckAgent, ServeAgentRandomPassesWithAnIntTaskSpec) {
-  // Native agents have one element type per space (int or double), so the default mixed spec is not
-  // for them; an int spec exercises everything but the double observations (SKIP, not FAIL).
+  // An int-only spec exercises everything but the double observations (SKIP, not FAIL).
   const CheckRun run = RunCheck(
       "agent",
       {"--task-spec", "VERSION RL-Glue-3.0 PROBLEMTYPE episodic DISCOUNTFACTOR 0.9 OBSERVATIONS INTS (0 4) (-10 10) "

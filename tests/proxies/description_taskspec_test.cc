@@ -188,13 +188,34 @@ TEST(DescriptionTaskSpec, IntAgentGivenADoublesSpecSaysWhatItGotAndWhatItNeeds) 
   }
 }
 
-TEST(DescriptionTaskSpec, MixedIntAndDoubleObservationsFitNoProblemType) {
+TEST(DescriptionTaskSpec, MixedObservationsDescribeADoubleStateWithTheIntsFirst) {
   const auto spec = std::get<taskspec::TaskSpec>(taskspec::Parse(
-      "VERSION RL-Glue-3.0 PROBLEMTYPE episodic DISCOUNTFACTOR 1 OBSERVATIONS INTS (0 1) DOUBLES (0 1) ACTIONS INTS "
-      "(0 2) REWARDS (-1 0) EXTRA"));
+      "VERSION RL-Glue-3.0 PROBLEMTYPE episodic DISCOUNTFACTOR 1 OBSERVATIONS INTS (0 5) (NEGINF 3) DOUBLES (-1 1) "
+      "ACTIONS INTS (0 2) REWARDS (-1 0) EXTRA"));
   EXPECT_FALSE(FitsProblemType(spec, ProblemTypeOf<int, int>()));
+  EXPECT_TRUE(FitsProblemType(spec, ProblemTypeOf<double, int>()));
+  EXPECT_FALSE(FitsProblemType(spec, ProblemTypeOf<double, double>()));
+  EXPECT_EQ(DescribeShape(spec),
+            "2 int observations + 1 double observation and 1 int action, i.e. (double state, int action)");
+
+  const auto description = DescriptionFromTaskSpec<double, int>(spec, "test");
+  ASSERT_EQ(description.state.Dimensionality(), 3u);
+  EXPECT_EQ(description.state.dimensions[0].min, 0.0);
+  EXPECT_EQ(description.state.dimensions[0].max, 5.0);
+  EXPECT_EQ(description.state.dimensions[1].min, -std::numeric_limits<double>::infinity());
+  EXPECT_EQ(description.state.dimensions[1].max, 3.0);
+  EXPECT_EQ(description.state.dimensions[2].min, -1.0);
+  EXPECT_EQ(description.state.dimensions[2].max, 1.0);
+  EXPECT_EQ(description.action.Dimensionality(), 1u);
+}
+
+TEST(DescriptionTaskSpec, MixedActionsFitNoProblemType) {
+  const auto spec = std::get<taskspec::TaskSpec>(taskspec::Parse(
+      "VERSION RL-Glue-3.0 PROBLEMTYPE episodic DISCOUNTFACTOR 1 OBSERVATIONS DOUBLES (0 1) ACTIONS INTS (0 2) "
+      "DOUBLES (0 1) REWARDS (-1 0) EXTRA"));
   EXPECT_FALSE(FitsProblemType(spec, ProblemTypeOf<double, int>()));
-  EXPECT_EQ(DescribeShape(spec), "1 int observation + 1 double observation and 1 int action");
+  EXPECT_FALSE(FitsProblemType(spec, ProblemTypeOf<double, double>()));
+  EXPECT_EQ(DescribeShape(spec), "1 double observation and 1 int action + 1 double action");
 }
 
 TEST(DescriptionTaskSpec, ANonTaskSpec3GivesAnEmptyDescriptionAndANote) {
