@@ -15,6 +15,11 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# GCC 12 at -O3 reports -Wrestrict and -Warray-bounds inside libstdc++'s string and vector code
+# that are false positives (GCC bugs 105329 and 105651, fixed in GCC 13); -O2 builds clean.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+endif()
 if(RLBRIDGE_SANITIZE)
   add_compile_options(-fsanitize=${RLBRIDGE_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${RLBRIDGE_SANITIZE})
