@@ -25,6 +25,12 @@ struct Transport::Socket {
 
 namespace {
 
+// spdlog's registry is a function-local static inside libspdlog.so, which sanitizers do not
+// instrument: built on first use by whichever client thread logs first, ThreadSanitizer cannot see
+// its guard and reports the next thread's log call as a data race. Building it during static
+// initialisation, before any client thread exists, leaves nothing to guess.
+[[maybe_unused]] const spdlog::logger* const kLoggerBuiltBeforeThreads = spdlog::default_logger_raw();
+
 std::string Describe(const ConnectionOptions& options, wire::Role role) {
   std::string text = std::string(wire::RoleName(role)) + " client of " + options.Endpoint();
   if (!options.session.empty()) text += " (session '" + options.session + "')";
