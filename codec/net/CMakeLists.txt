@@ -7,6 +7,7 @@ target_link_libraries(rlbridge_relay PUBLIC rlbridge_codec)
 
 # codec/net: the Asio layer of `rlbridge core` (CoreServer, sessions, connections, transcripts).
 add_library(rlbridge_net
+  allow_list.cc
   connection.cc
   core_server.cc
   frame_text.cc

@@ -35,3 +35,5 @@ endforeach()
 rlbridge_add_test(net_server_unit_tests
   SOURCES server_unit_session_test.cc server_unit_parts_test.cc
   LIBS rlbridge_net spdlog::spdlog LABELS unit)
+
+rlbridge_add_test(net_allow_list_tests SOURCES allow_list_test.cc LIBS rlbridge_net LABELS unit)
