@@ -1,0 +1,7 @@
+# Learning tests: several seeded runs of an agent against a random agent's (label "learning").
+# The component OBJECT libraries are linked by the test binary itself: through a static library
+# their registrations would be archive members nothing references, and the linker would drop them.
+add_library(rlbridge_learning_support STATIC learning_curve.cc)
+target_link_libraries(rlbridge_learning_support PUBLIC rlbridge_runs rlbridge_core)
+rlbridge_add_test(learning_tests SOURCES learning_test.cc
+  LIBS rlbridge_learning_support rlbridge_agents rlbridge_environments LABELS learning)
