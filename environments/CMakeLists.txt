@@ -5,3 +5,11 @@ add_library(rlbridge_environments OBJECT
   grid.cc
 )
 target_link_libraries(rlbridge_environments PUBLIC rlbridge_core)
+
+# Kimura's robot, the continuous labyrinth and the triple inverted pendulum (Eigen for its solve).
+target_sources(rlbridge_environments PRIVATE
+  kimura_robot.cc
+  continuous_labyrinth.cc
+  triple_inverted_pendulum.cc
+)
+target_link_libraries(rlbridge_environments PUBLIC Eigen3::Eigen)
