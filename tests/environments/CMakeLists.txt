@@ -13,6 +13,5 @@ rlbridge_add_test(environments_b_allocation_test SOURCES environments_b_allocati
 # Each environment served by `rlbridge serve-env` passes `rlbridge check environment`.
 rlbridge_add_test(environments_b_served_test
   SOURCES environments_b_served_test.cc ${PROJECT_SOURCE_DIR}/tests/check/check_process.cc
-  LIBS rlbridge_codec nlohmann_json::nlohmann_json Boost::system LABELS net)
-target_compile_definitions(environments_b_served_test PRIVATE RLBRIDGE_BINARY="$<TARGET_FILE:rlbridge>")
+  LIBS rlbridge_net_test_support rlbridge_proxies rlbridge_agents rlbridge_environments LABELS net)
 add_dependencies(environments_b_served_test rlbridge)
