@@ -6,3 +6,8 @@ target_link_libraries(native_loop_bench PRIVATE rlbridge_agents rlbridge_environ
 # Wire codec encode/decode throughput (wire_bench.cc has its own BENCHMARK_MAIN).
 add_executable(wire_bench wire_bench.cc)
 target_link_libraries(wire_bench PRIVATE rlbridge_codec benchmark::benchmark)
+
+# ns per PerformAction of Kimura's robot, the continuous labyrinth and the triple inverted pendulum.
+add_executable(environments_b_bench environments_b_bench.cc)
+target_link_libraries(environments_b_bench PRIVATE rlbridge_environments rlbridge_core
+                      benchmark::benchmark benchmark::benchmark_main)
