@@ -54,7 +54,7 @@ void KimurasRobot::RefreshTip() {
   tip_on_ground_ = tip_y < 0;
   // A tip below the ground tilts the body about its rear corner until the tip is on the ground;
   // the two contacts are then tip_reach_ apart (rotation keeps the distance).
-  tip_reach_ = std::hypot(tip_x, tip_y);
+  tip_reach_ = std::sqrt(tip_x * tip_x + tip_y * tip_y);
 }
 
 void KimurasRobot::Observe() {

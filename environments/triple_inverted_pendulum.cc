@@ -30,6 +30,26 @@ constexpr double a34 = -P::kGravity * P::kMass3 * P::kCentre3;
 
 double Sign(double v) { return v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0; }
 
+// The angles' cosines and sines; those of the differences by the addition formulas (three sincos
+// instead of twelve calls, equal to a few ulp).
+struct Trig {
+  double c1, c2, c3, s1, s2, s3, c12, c13, c23, s12, s13, s23;
+  explicit Trig(const P::Vector4& q)
+      : c1(std::cos(q[1])), c2(std::cos(q[2])), c3(std::cos(q[3])),
+        s1(std::sin(q[1])), s2(std::sin(q[2])), s3(std::sin(q[3])),
+        c12(c1 * c2 + s1 * s2), c13(c1 * c3 + s1 * s3), c23(c2 * c3 + s2 * s3),
+        s12(s1 * c2 - c1 * s2), s13(s1 * c3 - c1 * s3), s23(s2 * c3 - c2 * s3) {}
+};
+
+Eigen::Matrix4d MassMatrixOf(const Trig& t, double link1_inertia) {
+  Eigen::Matrix4d b;
+  b << a1, a2 * t.c1, a3 * t.c2, a4 * t.c3,                //
+      a2 * t.c1, link1_inertia, a11 * t.c12, a12 * t.c13,  //
+      a3 * t.c2, a11 * t.c12, a20, a21 * t.c23,            //
+      a4 * t.c3, a12 * t.c13, a21 * t.c23, a31;
+  return b;
+}
+
 }  // namespace
 
 TripleInvertedPendulum::TripleInvertedPendulum() {
@@ -63,22 +83,15 @@ void TripleInvertedPendulum::ComputeCoefficients() {
 }
 
 Eigen::Matrix4d TripleInvertedPendulum::MassMatrix(const Vector4& q) const {
-  const double c1 = std::cos(q[1]), c2 = std::cos(q[2]), c3 = std::cos(q[3]);
-  const double c12 = std::cos(q[1] - q[2]), c13 = std::cos(q[1] - q[3]), c23 = std::cos(q[2] - q[3]);
-  Eigen::Matrix4d b;
-  b << a1, a2 * c1, a3 * c2, a4 * c3,                  //
-      a2 * c1, k_.link1_inertia, a11 * c12, a12 * c13,  //
-      a3 * c2, a11 * c12, a20, a21 * c23,               //
-      a4 * c3, a12 * c13, a21 * c23, a31;
-  return b;
+  return MassMatrixOf(Trig(q), k_.link1_inertia);
 }
 
 // B(q) q'' = f - h(q) - C(q, q') q' (COMPONENTS.md §4.10), solved by LU as dotRL did.
 TripleInvertedPendulum::Vector4 TripleInvertedPendulum::Accelerations(const Vector4& q, const Vector4& dq,
                                                                        double force) const {
   const bool dotrl = compatibility_ == Compatibility::kDotRL;
-  const double s1 = std::sin(q[1]), s2 = std::sin(q[2]), s3 = std::sin(q[3]);
-  const double s12 = std::sin(q[1] - q[2]), s13 = std::sin(q[1] - q[3]), s23 = std::sin(q[2] - q[3]);
+  const Trig trig(q);
+  const double s1 = trig.s1, s2 = trig.s2, s3 = trig.s3, s12 = trig.s12, s13 = trig.s13, s23 = trig.s23;
   const double c1 = k_.viscous1, c2 = k_.viscous2, c3 = k_.viscous3;
   Eigen::Matrix4d c;
   // Row 3's first-link term: Coriolis -a11 s12 th1' plus the joint's -c2 (dotRL multiplied them, #9).
@@ -93,7 +106,7 @@ TripleInvertedPendulum::Vector4 TripleInvertedPendulum::Accelerations(const Vect
   const Vector4 f(kForceGain * force - Sign(signs[0]) * k_.cart_coulomb, -Sign(signs[1]) * k_.coulomb1,
                   -Sign(signs[2]) * k_.coulomb2, -Sign(signs[3]) * k_.coulomb3);
   const Vector4 rhs = f - h - c * dq;
-  return MassMatrix(q).partialPivLu().solve(rhs);
+  return MassMatrixOf(trig, k_.link1_inertia).partialPivLu().solve(rhs);
 }
 
 double TripleInvertedPendulum::Energy() const {

@@ -108,6 +108,13 @@ TEST(ContinuousLabyrinthTest, RandomRunsNeverCrossAWallAndStayInsideTheDescripti
   EXPECT_GT(bumps, 0);  // the run did meet walls and edges
 }
 
+// Once ../shared exists, a section that is not there is an error (the golden tests then fail).
+TEST(GoldenTraceReaderTest, AMissingSectionIsAnError) {
+  if (!testing::SharedDirPresent()) GTEST_SKIP() << RLBRIDGE_SHARED_DIR << " is absent";
+  testing::GoldenTrace trace;
+  EXPECT_NE(testing::LoadGoldenTrace("NoSuchEnvironment", trace), "");
+}
+
 TEST(ContinuousLabyrinthTest, RefusesActionsOutsideTheFourMoves) {
   L labyrinth;
   EXPECT_THROW(Step(labyrinth, 4), std::runtime_error);

@@ -133,6 +133,15 @@ TEST(TripleInvertedPendulumTest, DescribesTheClippingRangeAndChargesForCommandsB
   EXPECT_EQ(pendulum.CurrentState(), clipped.CurrentState());
 }
 
+// A rate beyond its described bound ends the episode like leaving the box, so the description holds.
+TEST(TripleInvertedPendulumTest, ARateBeyondItsBoundEndsTheEpisode) {
+  P pendulum;
+  pendulum.PlaceAt(P::Vector4(0, 0, 0, 0), P::Vector4(0, 0, 0, 1.5 * P::kMaxAngularSpeed));
+  EXPECT_TRUE(pendulum.CurrentState().IsTerminal());
+  pendulum.PlaceAt(P::Vector4(0, 0, 0, 0), P::Vector4(0.5 * P::kMaxCartSpeed, 0, 0, 0));
+  EXPECT_FALSE(pendulum.CurrentState().IsTerminal());
+}
+
 TEST(TripleInvertedPendulumTest, RefusesCommandsThatAreNotFinite) {
   P pendulum;
   pendulum.StartEpisode();
