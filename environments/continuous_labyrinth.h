@@ -3,7 +3,7 @@
 //
 //   state        x, y in [0, 10], vx, vy in [-1, 1] (distance units, per step)
 //   observation  [x, y, vx, vy, x + y, |x - y|, x * y, sqrt(x), sqrt(y)]: dotRL's features
-//   actions      0: vx -= 0.1, 1: vy += 0.1, 2: vx += 0.1, 3: vy -= 0.1
+//   actions      0: vx -= 0.1, 1: vy += 0.1, 2: vx += 0.1, 3: vy -= 0.1 (others are refused with an error)
 //   step         change the velocity, move by it; a move into a wall or out of the square is undone
 //                (the point stops: velocity 0) and pays -5; otherwise the velocity is divided by 3
 //                (friction) and clamped to [-1, 1]
