@@ -3,5 +3,8 @@
 # that links it; a static archive would let the linker drop components nothing references by name.
 add_library(rlbridge_environments OBJECT
   grid.cc
+  cart_pole_swing_up.cc
+  robot_weightlifting.cc
 )
-target_link_libraries(rlbridge_environments PUBLIC rlbridge_core)
+# Eigen: fixed-size state vectors and the small dense solves of environments/numerics/.
+target_link_libraries(rlbridge_environments PUBLIC rlbridge_core Eigen3::Eigen)

@@ -6,3 +6,7 @@ target_link_libraries(native_loop_bench PRIVATE rlbridge_agents rlbridge_environ
 # Wire codec encode/decode throughput (wire_bench.cc has its own BENCHMARK_MAIN).
 add_executable(wire_bench wire_bench.cc)
 target_link_libraries(wire_bench PRIVATE rlbridge_codec benchmark::benchmark)
+
+# ns per PerformAction of each environment with random actions (environments_bench.cc has its own BENCHMARK_MAIN).
+add_executable(environments_bench environments_bench.cc)
+target_link_libraries(environments_bench PRIVATE rlbridge_environments rlbridge_core benchmark::benchmark)
