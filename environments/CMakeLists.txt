@@ -5,6 +5,8 @@ add_library(rlbridge_environments OBJECT
   grid.cc
   cart_pole_swing_up.cc
   robot_weightlifting.cc
+  mountain_car.cc
+  acrobot.cc
 )
 # Eigen: fixed-size state vectors and the small dense solves of environments/numerics/.
 target_link_libraries(rlbridge_environments PUBLIC rlbridge_core Eigen3::Eigen)

@@ -88,11 +88,12 @@ CartPoleSwingUp::Coefficients CartPoleSwingUp::MakeCoefficients(double force) co
 CartPoleSwingUp::Vector CartPoleSwingUp::Derivative(const Vector& y, const Coefficients& k) {
   const double s = y[kSin], c = y[kCos], theta_dot = y[kThetaDot];
   const double friction = k.mic * NonZeroSignum(y[kXDot]);
-  const double theta_acc =
-      (k.g * s + c * (-k.force - k.ml * theta_dot * theta_dot * s + friction) * k.inverse_mass -
-       k.mip_over_ml * theta_dot) /
-      (k.four_thirds_l - k.ml_over_mass * c * c);
-  const double x_acc = (k.force + k.ml * (theta_dot * theta_dot * s - theta_acc * c) - friction) * k.inverse_mass;
+  // Grouped so that the independent products run side by side (a step is a chain of these).
+  const double spin = theta_dot * theta_dot * s;
+  const double push = (friction - k.force) * k.inverse_mass;
+  const double theta_acc = (k.g * s - k.mip_over_ml * theta_dot + c * (push - k.ml_over_mass * spin)) /
+                           (k.four_thirds_l - k.ml_over_mass * c * c);
+  const double x_acc = (k.force - friction + k.ml * (spin - theta_acc * c)) * k.inverse_mass;
   Vector derivative;
   derivative << y[kXDot], x_acc, c * theta_dot, -s * theta_dot, theta_acc;
   return derivative;

@@ -9,7 +9,9 @@
 #include <string>
 
 #include "core/rng.h"
+#include "environments/acrobot.h"
 #include "environments/cart_pole_swing_up.h"
+#include "environments/mountain_car.h"
 #include "environments/robot_weightlifting.h"
 
 namespace rlbridge {
@@ -38,32 +40,51 @@ void Run(benchmark::State& state, Env& env, const Actions& actions) {
   state.SetItemsProcessed(state.iterations());
 }
 
-template <class Env>
-void Configure(Env& env, benchmark::State& state, const char* integrator) {
-  env.Parameters().Resolve("integrator", "bench").SetText(integrator);
-  env.ParametersChanged();
-  state.SetLabel(std::string("integrator=") + integrator);
+// `setting` is "name=value" (empty for the defaults); it also labels the row.
+void Configure(Component& env, benchmark::State& state, const std::string& setting) {
+  if (!setting.empty()) {
+    const auto equals = setting.find('=');
+    env.Parameters().Resolve(setting.substr(0, equals), "bench").SetText(setting.substr(equals + 1));
+    env.ParametersChanged();
+  }
+  state.SetLabel(setting.empty() ? "defaults" : setting);
 }
 
-void CartPoleSwingUpStep(benchmark::State& state, const char* integrator) {
+void CartPoleSwingUpStep(benchmark::State& state, const std::string& setting) {
   CartPoleSwingUp env;
-  Configure(env, state, integrator);
+  Configure(env, state, setting);
   Run(state, env, IntActions(4));
 }
-BENCHMARK_CAPTURE(CartPoleSwingUpStep, rk4, "rk4");
-BENCHMARK_CAPTURE(CartPoleSwingUpStep, dotrl, "dotrl");
+BENCHMARK_CAPTURE(CartPoleSwingUpStep, defaults, "");
+BENCHMARK_CAPTURE(CartPoleSwingUpStep, dotrl, "integrator=dotrl");
 
-void RobotWeightliftingStep(benchmark::State& state, const char* integrator) {
+void MountainCarStep(benchmark::State& state, const std::string& setting) {
+  MountainCar env;
+  Configure(env, state, setting);
+  Run(state, env, IntActions(3));
+}
+BENCHMARK_CAPTURE(MountainCarStep, defaults, "");
+
+void AcrobotStep(benchmark::State& state, const std::string& setting) {
+  Acrobot env;
+  Configure(env, state, setting);
+  Run(state, env, IntActions(2));
+}
+BENCHMARK_CAPTURE(AcrobotStep, defaults, "");
+BENCHMARK_CAPTURE(AcrobotStep, rk4_steps_4, "rk4_steps=4");
+BENCHMARK_CAPTURE(AcrobotStep, dotrl, "integrator=dotrl");
+
+void RobotWeightliftingStep(benchmark::State& state, const std::string& setting) {
   RobotWeightlifting env;
-  Configure(env, state, integrator);
+  Configure(env, state, setting);
   std::mt19937 random(1);
   std::uniform_real_distribution<double> torque(-50, 50);
   static std::array<Action<double>, kActions> actions;
   for (auto& action : actions) action = Action<double>{torque(random), torque(random), torque(random)};
   Run(state, env, actions);
 }
-BENCHMARK_CAPTURE(RobotWeightliftingStep, rk4, "rk4");
-BENCHMARK_CAPTURE(RobotWeightliftingStep, dotrl, "dotrl");
+BENCHMARK_CAPTURE(RobotWeightliftingStep, defaults, "");
+BENCHMARK_CAPTURE(RobotWeightliftingStep, dotrl, "integrator=dotrl");
 
 }  // namespace
 }  // namespace rlbridge

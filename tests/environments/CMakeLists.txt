@@ -3,3 +3,7 @@ rlbridge_add_test(environments_cart_pole_swing_up_test SOURCES cart_pole_swing_u
   LIBS rlbridge_environments rlbridge_proxies LABELS unit)
 rlbridge_add_test(environments_robot_weightlifting_test SOURCES robot_weightlifting_test.cc
   LIBS rlbridge_environments rlbridge_proxies LABELS unit)
+rlbridge_add_test(environments_mountain_car_test SOURCES mountain_car_test.cc
+  LIBS rlbridge_environments rlbridge_proxies LABELS unit)
+rlbridge_add_test(environments_acrobot_test SOURCES acrobot_test.cc
+  LIBS rlbridge_environments rlbridge_proxies LABELS unit)
