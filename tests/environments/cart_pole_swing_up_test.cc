@@ -45,6 +45,13 @@ TEST(CartPoleSwingUpGolden, ActionsCyclingZeroToThree) {
   ExpectGoldenTrace(env, *trace, [](int t) { return Push((t - 1) % 4); });
 }
 
+// The reader's own promise, on which every golden test here relies: with the golden file present,
+// a section it cannot find is an error (the test fails), never a skip.
+TEST(GoldenTraceReader, AMissingSectionIsAnErrorNotASkip) {
+  if (!std::filesystem::exists(testing::kGoldenTraces)) GTEST_SKIP() << testing::GoldenSkipMessage();
+  EXPECT_THROW(ReadGoldenTrace("No such environment"), std::runtime_error);
+}
+
 // ---- Physics beyond the traces.
 
 // A converged reference: RK4 with 1000 steps per control interval.
