@@ -85,13 +85,26 @@ void RobotWeightlifting::StartEpisodeWithLoad(double load) {
   current_state_.SetTerminal(false);
 }
 
-Eigen::Matrix3d RobotWeightlifting::MassMatrix(const Vector& y) const {
+// The sines and cosines an evaluation needs, from three sincos and the angle-sum identities.
+struct RobotWeightlifting::Trig {
+  double c1, c2, c3, s2, s3, c12, c23, s23, c123;
+  explicit Trig(const Vector& y) {
+    const double s1 = std::sin(y[0]);
+    c1 = std::cos(y[0]), s2 = std::sin(y[1]), c2 = std::cos(y[1]), s3 = std::sin(y[2]), c3 = std::cos(y[2]);
+    c12 = c1 * c2 - s1 * s2;
+    const double s12 = s1 * c2 + c1 * s2;
+    c23 = c2 * c3 - s2 * s3;
+    s23 = s2 * c3 + c2 * s3;
+    c123 = c12 * c3 - s12 * s3;
+  }
+};
+
+Eigen::Matrix3d RobotWeightlifting::MassMatrix(const Trig& t) const {
   const double m = load_ + 0.5;
-  const double c2 = std::cos(y[1]), c3 = std::cos(y[2]), c23 = std::cos(y[1] + y[2]);
-  const double b12 = 1 + c2 + m * (2 + c2 + c23 + 2 * c3), b13 = m * (1 + c23 + c3), b23 = m * (1 + c3);
+  const double b12 = 1 + t.c2 + m * (2 + t.c2 + t.c23 + 2 * t.c3), b13 = m * (1 + t.c23 + t.c3), b23 = m * (1 + t.c3);
   Eigen::Matrix3d b;
-  b << 3 + 2 * c2 + m * (3 + 2 * c2 + 2 * c23 + 2 * c3), b12, b13,  //
-      b12, 1 + m * (2 + 2 * c3), b23,                                //
+  b << 3 + 2 * t.c2 + m * (3 + 2 * t.c2 + 2 * t.c23 + 2 * t.c3), b12, b13,  //
+      b12, 1 + m * (2 + 2 * t.c3), b23,                                      //
       b13, b23, m;
   return b;
 }
@@ -100,17 +113,17 @@ double RobotWeightlifting::Energy() const {
   const double m = load_ + 0.5;
   const Joints joints = JointsOf(state_);
   const Eigen::Vector3d w = state_.tail<3>();
-  return 0.5 * w.dot(MassMatrix(state_) * w) + kG * (joints.j[0].y + joints.j[1].y + m * joints.j[2].y);
+  return 0.5 * w.dot(MassMatrix(Trig(state_)) * w) + kG * (joints.j[0].y + joints.j[1].y + m * joints.j[2].y);
 }
 
 // B(θ) θ'' = τ - C(θ, θ') - h(θ): the arm's Lagrange equations (§4.9's B, C and h).
 RobotWeightlifting::Vector RobotWeightlifting::Derivative(const Vector& y, const Eigen::Vector3d& torque) const {
   const double m = load_ + 0.5;
   const double w1 = y[3], w2 = y[4], w3 = y[5];
-  const double s2 = std::sin(y[1]), s3 = std::sin(y[2]), s23 = std::sin(y[1] + y[2]);
-  const double c1 = std::cos(y[0]), c12 = std::cos(y[0] + y[1]), c123 = std::cos(y[0] + y[1] + y[2]);
-  const Eigen::Vector3d gravity{kG * ((2 + m) * c1 + (1 + m) * c12 + m * c123), kG * ((1 + m) * c12 + m * c123),
-                                kG * m * c123};
+  const Trig t(y);
+  const double s2 = t.s2, s3 = t.s3, s23 = t.s23;
+  const Eigen::Vector3d gravity{kG * ((2 + m) * t.c1 + (1 + m) * t.c12 + m * t.c123),
+                                kG * ((1 + m) * t.c12 + m * t.c123), kG * m * t.c123};
   const Eigen::Vector3d coriolis{
       w1 * w2 * (-2 * s2 - m * (2 * s2 + 2 * s23)) - w1 * w3 * m * (2 * s23 + 2 * s3) +
           w2 * w2 * (-s2 - m * (s2 + s23)) - w2 * w3 * m * (2 * s23 + 2 * s3) - w3 * w3 * m * (s23 + s3),
@@ -118,7 +131,7 @@ RobotWeightlifting::Vector RobotWeightlifting::Derivative(const Vector& y, const
       m * w1 * w1 * (s23 + s3) + 2 * m * s3 * w1 * w2 + m * s3 * w2 * w2};
   Vector derivative;
   derivative.head<3>() = y.tail<3>();
-  derivative.tail<3>() = numerics::SolveSymmetric(MassMatrix(y), torque - coriolis - gravity);
+  derivative.tail<3>() = numerics::SolveSymmetric(MassMatrix(t), torque - coriolis - gravity);
   return derivative;
 }
 

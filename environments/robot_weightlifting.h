@@ -59,7 +59,8 @@ class RobotWeightlifting final : public Environment<double, double> {
 
  private:
   Vector Derivative(const Vector& y, const Eigen::Vector3d& torque) const;
-  Eigen::Matrix3d MassMatrix(const Vector& y) const;
+  struct Trig;
+  Eigen::Matrix3d MassMatrix(const Trig& trig) const;
   // dotRL's IsStateOK: every |θ_i| <= max_arc and the last link crosses neither the rig nor link 1.
   bool StateIsOk() const;
   bool AtGoal() const;

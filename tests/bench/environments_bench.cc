@@ -71,7 +71,7 @@ void AcrobotStep(benchmark::State& state, const std::string& setting) {
   Run(state, env, IntActions(2));
 }
 BENCHMARK_CAPTURE(AcrobotStep, defaults, "");
-BENCHMARK_CAPTURE(AcrobotStep, rk4_steps_4, "rk4_steps=4");
+BENCHMARK_CAPTURE(AcrobotStep, rk4_steps_2, "rk4_steps=2");
 BENCHMARK_CAPTURE(AcrobotStep, dotrl, "integrator=dotrl");
 
 void RobotWeightliftingStep(benchmark::State& state, const std::string& setting) {

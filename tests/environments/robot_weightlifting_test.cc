@@ -167,7 +167,7 @@ TEST(RobotWeightliftingPhysics, LongRandomRunsGiveNoNaNAndRewardsInsideTheDescri
   std::uniform_real_distribution<double> torque(-50, 50);
   env.StartEpisode();
   int crashes = 0;
-  for (int step = 0; step < 20000; ++step) {
+  for (int step = 0; step < 100000; ++step) {
     const double reward = env.PerformAction(Torques(torque(random), torque(random), torque(random)));
     ASSERT_FALSE(std::isnan(reward)) << "step " << step;
     ASSERT_GE(reward, *description.reward.min) << "step " << step;
@@ -175,7 +175,7 @@ TEST(RobotWeightliftingPhysics, LongRandomRunsGiveNoNaNAndRewardsInsideTheDescri
     for (double v : env.CurrentState().Values()) ASSERT_FALSE(std::isnan(v)) << "step " << step;
     if (env.CurrentState().IsTerminal()) env.StartEpisode(), ++crashes;
   }
-  EXPECT_GT(crashes, 10);
+  EXPECT_GT(crashes, 100);
 }
 
 // The arm folded back through its own first link is a crash, even inside max_arc.
