@@ -86,7 +86,7 @@ Acrobot::Coefficients Acrobot::MakeCoefficients(double torque) const {
           .damping = damping_};
 }
 
-// D(θ2) θ'' = τ - c(θ, θ') - φ(θ, θ') (Spong 1995, eqs. 2-4; COMPONENTS.md §4.2's d, c and φ).
+// D(θ2) θ'' = τ - c(θ, θ') - φ(θ, θ') (Spong 1995; COMPONENTS.md §4.2's d, c and φ).
 Acrobot::Vector Acrobot::Derivative(const Vector& y, const Coefficients& k) {
   const double s1 = y[kSin1], c1 = y[kCos1], w1 = y[kThetaDot1];
   const double s2 = y[kSin2], c2 = y[kCos2], w2 = y[kThetaDot2];

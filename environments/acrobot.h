@@ -1,7 +1,7 @@
 // Acrobot (dotRL Acrobot, COMPONENTS.md §4.2): a two-link pendulum hanging from a passive joint,
 // driven only by a torque of ±force at the elbow, is to swing its tip up. Equations of motion of
-// Spong (1995), "The swing up control problem for the Acrobot", IEEE Control Systems 15(1), eqs.
-// (2)-(4), in dotRL's convention: gravity acts along sin θ, so θ1 = 3π/2 hangs down and the tip's
+// Spong (1995), "The swing up control problem for the Acrobot", IEEE Control Systems 15(1), in
+// dotRL's convention: gravity acts along sin θ, so θ1 = 3π/2 hangs down and the tip's
 // height is l1 sin θ1 + l2 sin(θ1 + θ2); θ2 is relative to link 1; both joints have viscous damping.
 //
 // Decisions (COMPONENTS.md §8):

@@ -83,7 +83,7 @@ CartPoleSwingUp::Coefficients CartPoleSwingUp::MakeCoefficients(double force) co
           .ml_over_mass = m * l * inverse_mass};
 }
 
-// Florian's eqs. (21) and (22), the same as COMPONENTS.md §4.1's with the constants gathered, so an
+// COMPONENTS.md §4.1's θ'' and x'' (Florian 2007, with friction) with the constants gathered, so an
 // evaluation divides once.
 CartPoleSwingUp::Vector CartPoleSwingUp::Derivative(const Vector& y, const Coefficients& k) {
   const double s = y[kSin], c = y[kCos], theta_dot = y[kThetaDot];

@@ -1,7 +1,8 @@
 // Cart-pole swing-up (dotRL CartPoleSwingUp, COMPONENTS.md §4.1): swing a pole hanging from a cart
 // up and balance it, pushing the cart with one of four forces, on a track of limited length.
-// Dynamics: Barto, Sutton & Anderson (1983) with friction, as corrected by Florian (2007), eqs. (21)
-// and (22); the swing-up task after Doya (2000), "Reinforcement learning in continuous time and space".
+// Dynamics: Barto, Sutton & Anderson (1983) with friction, as corrected by Florian (2007), "Correct
+// equations for the dynamics of the cart-pole system"; the swing-up task after Doya (2000),
+// "Reinforcement learning in continuous time and space".
 //
 // Decisions (no COMPONENTS.md §8 quirk concerns this environment):
 // * integrator=rk4 (default) integrates the equations with numerics::Rk4Step, rk4_steps steps per
@@ -58,7 +59,7 @@ class CartPoleSwingUp final : public Environment<double, int> {
     double force, g, mic, inverse_mass, ml, mip_over_ml, four_thirds_l, ml_over_mass;
   };
   Coefficients MakeCoefficients(double force) const;
-  // (x', x'', d/dt sin θ, d/dt cos θ, θ'') (eqs. 21 and 22 of Florian 2007).
+  // (x', x'', d/dt sin θ, d/dt cos θ, θ'') from the equations of motion (§4.1).
   static Vector Derivative(const Vector& y, const Coefficients& k);
   void StepDotRL(const Coefficients& k);
   double AngleOnCircle() const;  // atan2(sin θ, cos θ) in [0, 2π)

@@ -2,7 +2,7 @@
 // unit links and point masses 1, 1 and m = load + 0.5 at the link ends, mounted at the origin under a
 // crossbeam, lifts its load from hanging (θ = (0, -π/2, -π/2)) towards upright (π/2, 0, 0) with
 // three joint torques, without hitting the rig. After Rosenstein & Barto (2001), "Robot
-// weightlifting by direct policy search" (IJCAI), §4.
+// weightlifting by direct policy search" (IJCAI).
 //
 // Decisions:
 // * §8 #13, max_tau: dotRL's default of 1 N·m cannot lift the arm against gravity (about 45 N·m at
