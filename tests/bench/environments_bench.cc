@@ -1,5 +1,7 @@
 // ns per PerformAction of each environment with random actions inside its described action space
-// (issue 9's targets: <= 100 ns for the classic-control ones). Actions are drawn before timing
+// (issue 9's targets: <= 100 ns for the classic-control ones). Besides the defaults, rows show
+// dotRL's integrator and a cheaper RK4 setting (fewer steps: faster, less accurate; the headers
+// give the accuracy of each). Actions are drawn before timing
 // starts, so the loop times the environment alone; an episode that ends restarts (rarely, and
 // outside the action's own cost only for the few environments with a start draw).
 #include <benchmark/benchmark.h>
@@ -56,6 +58,7 @@ void CartPoleSwingUpStep(benchmark::State& state, const std::string& setting) {
   Run(state, env, IntActions(4));
 }
 BENCHMARK_CAPTURE(CartPoleSwingUpStep, defaults, "");
+BENCHMARK_CAPTURE(CartPoleSwingUpStep, rk4_steps_1, "rk4_steps=1");
 BENCHMARK_CAPTURE(CartPoleSwingUpStep, dotrl, "integrator=dotrl");
 
 void MountainCarStep(benchmark::State& state, const std::string& setting) {
