@@ -16,7 +16,8 @@
 //   θ2'): the angles are points on the unit circle (renormalised after each action), so a step
 //   evaluates no sine. With the default 4 steps a control step lands ~100x closer to the converged
 //   solution than dotRL's scheme, for 16 evaluations of the equations where dotRL's makes 21, each
-//   with two sines and cosines (acrobot_test.cc measures both). integrator=dotrl is dotRL's scheme for the golden traces: floor(ext/int) + 1
+//   with two sines and cosines (acrobot_test.cc measures both); rk4_steps=2 halves the work and is
+//   still ~6x closer. integrator=dotrl is dotRL's scheme for the golden traces: floor(ext/int) + 1
 //   equal substeps of θ += θ' dt + θ'' dt²/2, θ' += θ'' dt with the accelerations at the substep's
 //   start. The mass matrix is solved by Cramer's rule (numerics::Solve2x2), not dotRL's inverse.
 // * damping is a parameter (dotRL fixed the viscous coefficient at 0.1), so that the frictionless

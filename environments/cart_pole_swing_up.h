@@ -10,7 +10,8 @@
 //   point on the unit circle (renormalised after each control step), so no step evaluates a sine.
 //   With the default 2 steps a control step lands ~60x closer to the converged solution than with
 //   dotRL's scheme (cart_pole_swing_up_test.cc measures both), for 8 evaluations of the equations
-//   where dotRL's scheme makes 11, each with a sine and a cosine.
+//   where dotRL's scheme makes 11, each with a sine and a cosine; rk4_steps=1 halves the work and
+//   is still ~5x closer than dotRL's scheme.
 // * integrator=dotrl is dotRL's own scheme, kept to reproduce the golden traces: 0.01 s substeps,
 //   x += x' dt + x'' dt²/2 then x' += x'' dt with the accelerations from the substep's start, and
 //   dotRL's loop `t = 0; while t < 0.1: dt = min(0.01, 0.1 - t); ...; t += 0.01`, which runs 11
