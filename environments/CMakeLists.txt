@@ -2,14 +2,14 @@
 # An OBJECT library, so every object file (and the registration at its bottom) reaches the program
 # that links it; a static archive would let the linker drop components nothing references by name.
 add_library(rlbridge_environments OBJECT
-  grid.cc
-)
-target_link_libraries(rlbridge_environments PUBLIC rlbridge_core)
-
-# Kimura's robot, the continuous labyrinth and the triple inverted pendulum (Eigen for its solve).
-target_sources(rlbridge_environments PRIVATE
-  kimura_robot.cc
+  acrobot.cc
+  cart_pole_swing_up.cc
   continuous_labyrinth.cc
+  grid.cc
+  kimura_robot.cc
+  mountain_car.cc
+  robot_weightlifting.cc
   triple_inverted_pendulum.cc
 )
-target_link_libraries(rlbridge_environments PUBLIC Eigen3::Eigen)
+# Eigen: fixed-size state vectors and the small dense solves of environments/numerics/.
+target_link_libraries(rlbridge_environments PUBLIC rlbridge_core Eigen3::Eigen)

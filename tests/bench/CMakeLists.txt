@@ -7,6 +7,9 @@ target_link_libraries(native_loop_bench PRIVATE rlbridge_agents rlbridge_environ
 add_executable(wire_bench wire_bench.cc)
 target_link_libraries(wire_bench PRIVATE rlbridge_codec benchmark::benchmark)
 
+# ns per PerformAction of each environment with random actions (environments_bench.cc has its own BENCHMARK_MAIN).
+add_executable(environments_bench environments_bench.cc)
+target_link_libraries(environments_bench PRIVATE rlbridge_environments rlbridge_core benchmark::benchmark)
 # ns per PerformAction of Kimura's robot, the continuous labyrinth and the triple inverted pendulum.
 add_executable(environments_b_bench environments_b_bench.cc)
 target_link_libraries(environments_b_bench PRIVATE rlbridge_environments rlbridge_core

@@ -1,5 +1,24 @@
-# tests/environments: one binary per environment's tests, plus the allocation tests (own binaries:
-# they replace the global operator new).
+# tests/environments: golden traces, physics sanity and behaviour, one binary per environment; the
+# allocation tests are binaries of their own (they replace the global operator new).
+
+# ---- Cart-pole swing-up, robot weightlifting, mountain car, acrobot (helper envs-a).
+rlbridge_add_test(environments_cart_pole_swing_up_test SOURCES cart_pole_swing_up_test.cc
+  LIBS rlbridge_environments rlbridge_proxies LABELS unit)
+rlbridge_add_test(environments_robot_weightlifting_test SOURCES robot_weightlifting_test.cc
+  LIBS rlbridge_environments rlbridge_proxies LABELS unit)
+rlbridge_add_test(environments_mountain_car_test SOURCES mountain_car_test.cc
+  LIBS rlbridge_environments rlbridge_proxies LABELS unit)
+rlbridge_add_test(environments_acrobot_test SOURCES acrobot_test.cc
+  LIBS rlbridge_environments rlbridge_proxies LABELS unit)
+# Own binary: it replaces the global operator new to count allocations per step.
+rlbridge_add_test(environments_allocation_test SOURCES allocation_test.cc
+  LIBS rlbridge_environments LABELS unit)
+# The real binary serves each environment; `rlbridge check environment` runs its battery against it.
+rlbridge_add_test(environments_serve_process_test
+  SOURCES serve_process_test.cc ${PROJECT_SOURCE_DIR}/tests/check/check_process.cc
+  LIBS nlohmann_json::nlohmann_json LABELS net)
+target_compile_definitions(environments_serve_process_test PRIVATE RLBRIDGE_BINARY="$<TARGET_FILE:rlbridge>")
+add_dependencies(environments_serve_process_test rlbridge)
 
 # ---- Kimura's robot, continuous labyrinth, triple inverted pendulum (helper envs-b).
 rlbridge_add_test(environments_kimura_robot_test SOURCES kimura_robot_test.cc
