@@ -1,7 +1,8 @@
 // The agent battery. Every observation sent agrees with the task spec of the agent_init before
-// it: the off-nominal data (empty and 600 KB observations, extreme values) each come with their
-// own agent_init whose spec declares them. So an agent owes an answer to every request, and a
-// close or a silence is always a failure, never a legitimate refusal.
+// it. The nominal checks, the extreme values included (the spec's own bounds), use the spec the
+// user gave (--task-spec), so a close or a silence there fails. The probes (600 KB and empty
+// observations, and the extremes under --widen-extremes) come with their own agent_init whose
+// spec declares them; an agent may refuse a spec it cannot serve by closing (REFUSED, battery.h).
 #include <stdexcept>
 #include <variant>
 
@@ -105,7 +106,112 @@ std::vector<Stimulus> NominalStimuli(const taskspec::Space& observations, int co
   return stimuli;
 }
 
-std::vector<Check> AgentChecks(AgentProbe& probe, ProbeSession& session) {
+// "0, 49": the int (or double) elements of extreme observations, as a why lists them.
+std::string ElementsText(const std::vector<AbstractType>& values, bool ints) {
+  std::string text;
+  for (const AbstractType& value : values) {
+    std::string one;
+    if (ints)
+      for (std::size_t i = 0; i < value.ints.size() && i < 4; ++i) one += (i ? " " : "") + std::to_string(value.ints[i]);
+    else
+      for (std::size_t i = 0; i < value.doubles.size() && i < 4; ++i) one += (i ? " " : "") + DoubleText(value.doubles[i]);
+    text += (text.empty() ? "[" : ", [") + one + "]";
+  }
+  return text;
+}
+
+std::string DoublesText(const std::vector<double>& values) {
+  std::string text;
+  for (const double value : values) text += (text.empty() ? "" : ", ") + DoubleText(value);
+  return text;
+}
+
+// The extreme values inside the user's task spec: its own bounds. Nominal checks (a close fails).
+std::vector<Check> ExtremeChecks(AgentProbe& probe) {
+  const taskspec::Space& observations = probe.spec().observations;
+  std::vector<Check> checks;
+  checks.push_back({"extreme ints in observations", [&probe, &observations] {
+    if (observations.NumIntDimensions() == 0)
+      return Skip("the task spec declares no int observations; give a --task-spec with INTS to test them");
+    const std::vector<AbstractType> extremes = ExtremeIntsInside(observations);
+    std::vector<Stimulus> stimuli = NominalStimuli(observations, 1);
+    for (const AbstractType& observation : extremes) stimuli.push_back({0.0, observation});
+    if (auto failure = probe.Episode(probe.SpecText(), stimuli, 0.0)) return Fail(*failure);
+    return Pass("the task spec as given, then kAgentStep with the int observations at the spec's bounds, " +
+                ElementsText(extremes, /*ints=*/true) +
+                ": every action decoded and inside ACTIONS (--widen-extremes sends the int32 limits)");
+  }});
+  checks.push_back({"extreme doubles in observations", [&probe, &observations] {
+    if (observations.NumDoubleDimensions() == 0)
+      return Skip("the task spec declares no double observations; give a --task-spec with DOUBLES to test them");
+    const std::vector<AbstractType> extremes = ExtremeDoublesInside(observations);
+    std::vector<Stimulus> stimuli = NominalStimuli(observations, 1);
+    for (const AbstractType& observation : extremes) stimuli.push_back({0.0, observation});
+    if (auto failure = probe.Episode(probe.SpecText(), stimuli, 0.0)) return Fail(*failure);
+    return Pass("the task spec as given, then kAgentStep with the double observations at the spec's bounds and at "
+                "-0 and the smallest denormal where the range holds them, " +
+                ElementsText(extremes, /*ints=*/false) +
+                ": every action decoded and inside ACTIONS (--widen-extremes sends infinities and nan)");
+  }});
+  checks.push_back({"extreme rewards", [&probe, &observations] {
+    const std::vector<double> rewards = ExtremeRewardsInside(probe.spec().reward);
+    std::vector<Stimulus> stimuli = NominalStimuli(observations, 1);
+    for (const double reward : rewards) stimuli.push_back({reward, ValueInside(observations, 1)});
+    if (auto failure = probe.Episode(probe.SpecText(), stimuli, rewards.back())) return Fail(*failure);
+    return Pass("kAgentStep with the rewards at the bounds of REWARDS and, where it holds them, -0 and the smallest "
+                "denormal: " + DoublesText(rewards) + ", and kAgentEnd with " + DoubleText(rewards.back()) +
+                ": all answered, actions inside ACTIONS");
+  }});
+  return checks;
+}
+
+// --widen-extremes: the int32 limits, infinities and NaN, each with an agent_init whose spec is
+// widened to hold them (NaN is in no range). Probes: a close is a refusal.
+std::vector<Check> WidenedExtremeChecks(AgentProbe& probe, ProbeSession& session) {
+  const taskspec::Space& observations = probe.spec().observations;
+  std::vector<Check> checks;
+  checks.push_back({"extreme ints in observations", [&probe, &session, &observations] {
+    if (observations.NumIntDimensions() == 0)
+      return Skip("the task spec declares no int observations; give a --task-spec with INTS to test them");
+    const taskspec::Space wide = Widened(observations);
+    std::vector<Stimulus> stimuli = NominalStimuli(wide, 1);
+    for (const std::int32_t value : ExtremeInts()) {
+      AbstractType observation = ValueInside(wide, 0);
+      for (auto& element : observation.ints) element = value;
+      stimuli.push_back({0.0, observation});
+    }
+    return ScoreProbe(session, probe.Episode(probe.SpecWith(wide), stimuli, 0.0),
+                      "agent_init with int ranges widened to (-2147483648 2147483647) (--widen-extremes), then "
+                      "kAgentStep with every int observation set to -2147483648, 2147483647, -1, 0: every action "
+                      "decoded and inside ACTIONS");
+  }});
+  checks.push_back({"extreme doubles in observations", [&probe, &session, &observations] {
+    if (observations.NumDoubleDimensions() == 0)
+      return Skip("the task spec declares no double observations; give a --task-spec with DOUBLES to test them");
+    const taskspec::Space wide = Widened(observations);
+    std::vector<Stimulus> stimuli = NominalStimuli(wide, 1);
+    for (const double value : ExtremeDoubles()) {
+      AbstractType observation = ValueInside(wide, 0);
+      for (auto& element : observation.doubles) element = value;
+      stimuli.push_back({0.0, observation});
+    }
+    return ScoreProbe(session, probe.Episode(probe.SpecWith(wide), stimuli, 0.0),
+                      "agent_init with double ranges widened to (NEGINF POSINF) (--widen-extremes), then kAgentStep "
+                      "with every double observation set to " + DoublesText(ExtremeDoubles()) +
+                          ": every action decoded and inside ACTIONS");
+  }});
+  checks.push_back({"extreme rewards", [&probe, &session, &observations] {
+    std::vector<Stimulus> stimuli = NominalStimuli(observations, 1);
+    for (const double value : ExtremeDoubles()) stimuli.push_back({value, ValueInside(observations, 1)});
+    return ScoreProbe(session, probe.Episode(probe.SpecText(), stimuli, ExtremeDoubles().back()),
+                      "kAgentStep with rewards " + DoublesText(ExtremeDoubles()) +
+                          " (beyond REWARDS: --widen-extremes) and kAgentEnd with reward nan: all answered, actions "
+                          "inside ACTIONS");
+  }});
+  return checks;
+}
+
+std::vector<Check> AgentChecks(AgentProbe& probe, ProbeSession& session, bool widen_extremes) {
   const taskspec::Space& observations = probe.spec().observations;
   std::vector<Check> checks;
   checks.push_back({"agent_init", [&probe] {
@@ -153,61 +259,25 @@ std::vector<Check> AgentChecks(AgentProbe& probe, ProbeSession& session) {
                                       return probe.Message(std::move(text), answer);
                                     }))
     checks.push_back(std::move(check));
-  checks.push_back({"extreme ints in observations", [&probe, &observations] {
-    if (observations.NumIntDimensions() == 0)
-      return Skip("the task spec declares no int observations; give a --task-spec with INTS to test them");
-    const taskspec::Space wide = Widened(observations);
-    std::vector<Stimulus> stimuli = NominalStimuli(wide, 1);
-    for (const std::int32_t value : ExtremeInts()) {
-      AbstractType observation = ValueInside(wide, 0);
-      for (auto& element : observation.ints) element = value;
-      stimuli.push_back({0.0, observation});
-    }
-    if (auto failure = probe.Episode(probe.SpecWith(wide), stimuli, 0.0)) return Fail(*failure);
-    return Pass("agent_init with int ranges widened to (-2147483648 2147483647), then kAgentStep with every int "
-                "observation set to -2147483648, 2147483647, -1, 0: every action decoded and inside ACTIONS");
-  }});
-  checks.push_back({"extreme doubles in observations", [&probe, &observations] {
-    if (observations.NumDoubleDimensions() == 0)
-      return Skip("the task spec declares no double observations; give a --task-spec with DOUBLES to test them");
-    const taskspec::Space wide = Widened(observations);
-    std::vector<Stimulus> stimuli = NominalStimuli(wide, 1);
-    std::string shown;
-    for (const double value : ExtremeDoubles()) {
-      AbstractType observation = ValueInside(wide, 0);
-      for (auto& element : observation.doubles) element = value;
-      stimuli.push_back({0.0, observation});
-      shown += (shown.empty() ? "" : ", ") + DoubleText(value);
-    }
-    if (auto failure = probe.Episode(probe.SpecWith(wide), stimuli, 0.0)) return Fail(*failure);
-    return Pass("agent_init with double ranges widened to (NEGINF POSINF), then kAgentStep with every double "
-                "observation set to " + shown + ": every action decoded and inside ACTIONS");
-  }});
-  checks.push_back({"extreme rewards", [&probe, &observations] {
-    std::vector<Stimulus> stimuli = NominalStimuli(observations, 1);
-    std::string shown;
-    for (const double value : ExtremeDoubles()) {
-      stimuli.push_back({value, ValueInside(observations, 1)});
-      shown += (shown.empty() ? "" : ", ") + DoubleText(value);
-    }
-    const double end_reward = ExtremeDoubles().back();
-    if (auto failure = probe.Episode(probe.SpecText(), stimuli, end_reward)) return Fail(*failure);
-    return Pass("kAgentStep with rewards " + shown + " and kAgentEnd with reward nan: all answered, actions inside "
-                "ACTIONS");
-  }});
-  checks.push_back({"empty observation", [&probe] {
-    const std::vector<Stimulus> stimuli{{0.0, AbstractType{}}, {-1.0, AbstractType{}}};
-    if (auto failure = probe.Episode(probe.SpecWith(taskspec::Space{}), stimuli, 0.0)) return Fail(*failure);
-    return Pass("agent_init with no OBSERVATIONS, then kAgentStart and kAgentStep with an empty observation "
-                "(0/0/0): answered with actions inside ACTIONS");
-  }});
-  checks.push_back({"600 KB observation", [&probe] {
+  if (widen_extremes) {
+    for (Check& check : WidenedExtremeChecks(probe, session)) checks.push_back(std::move(check));
+  } else {
+    for (Check& check : ExtremeChecks(probe)) checks.push_back(std::move(check));
+  }
+  checks.push_back({"600 KB observation", [&probe, &session] {
     const taskspec::Space large = LargeSpaceLike(probe.spec().observations);
     const std::vector<Stimulus> stimuli{{0.0, ValueInside(large, 0)}, {-1.0, ValueInside(large, 1)}};
-    if (auto failure = probe.Episode(probe.SpecWith(large), stimuli, 0.0)) return Fail(*failure);
-    return Pass("agent_init declaring them, then kAgentStart and kAgentStep with " +
-                Summary(stimuli.front().observation) + " (" + std::to_string(stimuli.front().observation.WireSize()) +
-                " bytes each): answered with actions inside ACTIONS");
+    return ScoreProbe(session, probe.Episode(probe.SpecWith(large), stimuli, 0.0),
+                      "agent_init declaring them, then kAgentStart and kAgentStep with " +
+                          Summary(stimuli.front().observation) + " (" +
+                          std::to_string(stimuli.front().observation.WireSize()) +
+                          " bytes each): answered with actions inside ACTIONS");
+  }});
+  checks.push_back({"empty observation", [&probe, &session] {
+    const std::vector<Stimulus> stimuli{{0.0, AbstractType{}}, {-1.0, AbstractType{}}};
+    return ScoreProbe(session, probe.Episode(probe.SpecWith(taskspec::Space{}), stimuli, 0.0),
+                      "agent_init with no OBSERVATIONS, then kAgentStart and kAgentStep with an empty observation "
+                      "(0/0/0): answered with actions inside ACTIONS");
   }});
   for (Check& check : TermChecks(session)) checks.push_back(std::move(check));
   return checks;
@@ -221,7 +291,7 @@ Report RunAgentBattery(ProbeLink& link, const BatteryOptions& options) {
   Report report("agent");
   ProbeSession session(link, options.reply_timeout);
   AgentProbe probe(session, options.agent_task_spec, ParseOrThrow(options.agent_task_spec));
-  const std::vector<Check> checks = AgentChecks(probe, session);
+  const std::vector<Check> checks = AgentChecks(probe, session, options.widen_extremes);
   session.set_current_check("handshake");
   if (!CheckHandshake(link, wire::Role::kAgent, options.accept_timeout, report)) session.Break("no agent session");
   RunChecks(session, checks, report);

@@ -3,6 +3,21 @@
 // in one session and returns the report. None throws for anything the component does: what it
 // does is the report.
 //
+// How the agent and environment batteries score a dropped connection (the same in both):
+//  * Nominal checks send only what the task spec allows, the spec the environment declared or
+//    the one the agent was given (--task-spec): init, start, steps, end, cleanup, messages, and
+//    the extreme values, which are the spec's own bounds. The component owes an answer, so a
+//    close, a silence or a wrong reply is FAIL.
+//  * Probes go beyond that spec: for an environment, actions outside its ACTIONS (extreme values,
+//    600 KB, empty: what the reference core sends on RL_step before RL_start); for an agent, an
+//    agent_init with another spec (600 KB and empty observations, and the extremes widened to
+//    the int32 and double limits under --widen-extremes). RL-Glue has no error reply, so closing
+//    the connection is how a component refuses one: REFUSED, not a failure. A wrong reply, bytes
+//    that do not decode, or a silence still FAIL.
+//  * The probes run after every nominal check, the least destructive first (the empty action or
+//    observation last), so a refusal costs only the probes after it and the kRLTerm checks, which
+//    are then SKIP with the reason.
+//
 //   ProbeLink link;
 //   const std::uint16_t port = link.Listen("127.0.0.1", 0);
 //   Report report = RunAgentBattery(link, BatteryOptions{});
@@ -28,6 +43,9 @@ struct BatteryOptions {
   std::chrono::milliseconds reply_timeout{10'000};
   // Agent battery: the task spec of agent_init; every observation sent agrees with it.
   std::string agent_task_spec{kDefaultAgentTaskSpec};
+  // Agent battery: send the int32 limits, infinities and NaN as extreme values (probes, with an
+  // agent_init whose spec is widened to hold them but NaN) instead of the spec's own bounds.
+  bool widen_extremes = false;
   // Environment battery: at most this many env_step calls looking for a terminal state.
   std::uint32_t max_env_steps = 1000;
 };

@@ -1,8 +1,9 @@
 // The environment battery. The task spec comes from the environment; when it parses as Task Spec
 // 3.0 the nominal actions are drawn inside its ACTIONS and the replies are checked against its
-// OBSERVATIONS and REWARDS. The last probes (empty, extreme and 600 KB actions) are outside any
-// spec: an environment may refuse them, and since RL-Glue has no error reply, closing the
-// connection counts as a refusal; answering with anything but code 13, or hanging, fails.
+// OBSERVATIONS and REWARDS. The probes (extreme, 600 KB and empty actions) are outside its
+// ACTIONS and run last, the empty action (which ends every reference skeleton environment) last
+// of all; an environment may refuse them by closing the connection (REFUSED, battery.h), while
+// answering with anything but code 13, or hanging, fails.
 #include <random>
 #include <variant>
 
@@ -95,22 +96,17 @@ class EnvProbe {
     return std::nullopt;
   }
 
-  // An action outside any spec: env_init, env_start, then each action (env_start again after a
-  // terminal), env_cleanup. A close is a refusal (PASS, the session ends); anything else that is not
-  // an answer with code 13 fails.
+  // Actions outside the spec: env_init, env_start, then each action (env_start again after a
+  // terminal), env_cleanup. A close in answer to an action is a refusal (REFUSED, the session
+  // ends); anything else that is not an answer with code 13 fails, as does a close elsewhere.
   Outcome OffSpec(const std::vector<AbstractType>& actions, const std::string& what) {
     if (auto failure = Init()) return Fail(*failure);
     if (auto failure = Start()) return Fail(*failure);
     std::string answers;
     for (const AbstractType& action : actions) {
       wire::EnvStepResult result;
-      if (auto failure = Step(action, result, /*check_spec=*/false)) {
-        const Received::Kind kind = session_.last_received().kind;
-        if (kind == Received::Kind::kClosed || kind == Received::Kind::kSocketError)
-          return Pass("sent kEnvStep (13) with " + what + "; the environment closed the connection, i.e. refused it "
-                      "(allowed: RL-Glue has no error reply); the checks after this one cannot run");
-        return Fail(*failure);
-      }
+      if (auto failure = Step(action, result, /*check_spec=*/false))
+        return ScoreProbe(session_, "the probe, " + what + ": " + *failure, "");
       if (answers.size() < 120)
         answers += std::string(answers.empty() ? "" : "; ") + "terminal " + std::to_string(result.terminal) +
                    ", reward " + DoubleText(result.reward);
@@ -196,10 +192,6 @@ std::vector<Check> EnvironmentChecks(EnvProbe& probe, ProbeSession& session, con
                                       return probe.Message(std::move(text), answer);
                                     }))
     checks.push_back(std::move(check));
-  checks.push_back({"empty action", [&probe] {
-    return probe.OffSpec({AbstractType{}}, "an empty action (0/0/0), as the reference core sends on RL_step before "
-                                           "RL_start");
-  }});
   checks.push_back({"extreme action values", [&probe] {
     std::vector<AbstractType> actions;
     std::string shown;
@@ -224,6 +216,10 @@ std::vector<Check> EnvironmentChecks(EnvProbe& probe, ProbeSession& session, con
   checks.push_back({"600 KB action", [&probe] {
     const AbstractType action = ValueInside(LargeSpaceLike(probe.actions()), 0);
     return probe.OffSpec({action}, Summary(action) + " (" + std::to_string(action.WireSize()) + " bytes)");
+  }});
+  checks.push_back({"empty action", [&probe] {
+    return probe.OffSpec({AbstractType{}}, "an empty action (0/0/0), as the reference core sends on RL_step before "
+                                           "RL_start");
   }});
   for (Check& check : TermChecks(session)) checks.push_back(std::move(check));
   return checks;

@@ -23,6 +23,7 @@ std::optional<std::string> ProbeSession::Exchange(std::span<const std::uint8_t> 
                                                   const std::string& sent) {
   std::string why;
   if (!link_.Send(frame, why)) {
+    peer_gone_ = true;
     Break(why);
     return sent + "; " + why + " (the component has gone)";
   }
@@ -33,6 +34,7 @@ std::optional<std::string> ProbeSession::Exchange(std::span<const std::uint8_t> 
       return sent + "; got " + DescribeFrame(last_) + "; expected code " + wire::DescribeCode(wire::ToInt(code)) +
              " (a reply carries its request's code, PROTOCOL.md §3)";
     case Received::Kind::kClosed:
+      peer_gone_ = true;
       Break("the component closed the connection");
       return sent + "; the component closed the connection instead of answering";
     case Received::Kind::kTimedOut:
@@ -42,6 +44,7 @@ std::optional<std::string> ProbeSession::Exchange(std::span<const std::uint8_t> 
       Break("a reply that does not frame");
       return sent + "; the reply does not frame: " + last_.detail;
     case Received::Kind::kSocketError:
+      peer_gone_ = true;
       Break(last_.detail);
       return sent + "; " + last_.detail;
   }
@@ -64,6 +67,14 @@ std::optional<std::string> ProbeSession::AfterParse(const std::optional<wire::Er
   }
   last_reply_frame_ = last_.WholeFrame();
   return std::nullopt;
+}
+
+Outcome ScoreProbe(const ProbeSession& session, const std::optional<std::string>& failure, std::string passed) {
+  if (!failure) return Pass(std::move(passed));
+  if (session.peer_gone())
+    return Refused(*failure + "; a refusal of input beyond the task spec (RL-Glue has no error reply; a core would "
+                              "end the experiment here), not a failure; the session ends here");
+  return Fail(*failure);
 }
 
 void RunChecks(ProbeSession& session, const std::vector<Check>& checks, Report& report) {

@@ -43,6 +43,9 @@ class ProbeSession {
   // re-sends when it answers kRLTerm.
   const std::vector<std::uint8_t>& last_reply_frame() const { return last_reply_frame_; }
 
+  // The component has gone: a send failed, or a read found the connection closed or reset (not a
+  // timeout, not bytes that do not decode).
+  bool peer_gone() const { return peer_gone_; }
   bool broken() const { return broken_.has_value(); }
   const std::string& broken_reason() const { return *broken_; }
   void Break(std::string reason);
@@ -73,6 +76,7 @@ class ProbeSession {
   Received last_;
   std::vector<std::uint8_t> last_reply_frame_;
   std::optional<std::string> broken_;
+  bool peer_gone_ = false;
   std::string current_check_;
 };
 
@@ -93,11 +97,17 @@ struct Outcome {
 inline Outcome Pass(std::string why) { return {Verdict::kPass, std::move(why)}; }
 inline Outcome Fail(std::string why) { return {Verdict::kFail, std::move(why)}; }
 inline Outcome Skip(std::string why) { return {Verdict::kSkip, std::move(why)}; }
+inline Outcome Refused(std::string why) { return {Verdict::kRefused, std::move(why)}; }
 
 struct Check {
   std::string name;
   std::function<Outcome()> run;
 };
+
+// Scores a probe beyond the task spec (battery.h): nullopt from the exchanges is PASS with
+// `passed`; a failure because the component closed or reset the connection is REFUSED; any other
+// failure is FAIL.
+Outcome ScoreProbe(const ProbeSession& session, const std::optional<std::string>& failure, std::string passed);
 
 // Runs each check in order and adds its row; once the session is broken the rest are SKIP with
 // the reason.

@@ -128,6 +128,58 @@ taskspec::Space LargeSpaceLike(const taskspec::Space& like) {
   return space;
 }
 
+namespace {
+
+std::int32_t Lowest(const taskspec::IntRange& range) {
+  return range.min.is_value() ? range.min.value() : std::numeric_limits<std::int32_t>::min();
+}
+std::int32_t Highest(const taskspec::IntRange& range) {
+  return range.max.is_value() ? range.max.value() : std::numeric_limits<std::int32_t>::max();
+}
+double Lowest(const taskspec::DoubleRange& range) {
+  return range.min.is_value() ? range.min.value() : -std::numeric_limits<double>::max();
+}
+double Highest(const taskspec::DoubleRange& range) {
+  return range.max.is_value() ? range.max.value() : std::numeric_limits<double>::max();
+}
+
+// -0.0 and the smallest denormal: the doubles an encoder that narrows or drops the sign gets wrong.
+std::vector<double> SubtleDoubles() { return {-0.0, std::numeric_limits<double>::denorm_min()}; }
+
+}  // namespace
+
+std::vector<wire::AbstractType> ExtremeIntsInside(const taskspec::Space& space) {
+  std::vector<wire::AbstractType> values(2, ValueInside(space, 0));
+  for (std::size_t i = 0; i < space.NumIntDimensions(); ++i) {
+    values[0].ints[i] = Lowest(space.IntDimension(i));
+    values[1].ints[i] = Highest(space.IntDimension(i));
+  }
+  return values;
+}
+
+std::vector<wire::AbstractType> ExtremeDoublesInside(const taskspec::Space& space) {
+  std::vector<wire::AbstractType> values(2, ValueInside(space, 0));
+  for (std::size_t i = 0; i < space.NumDoubleDimensions(); ++i) {
+    values[0].doubles[i] = Lowest(space.DoubleDimension(i));
+    values[1].doubles[i] = Highest(space.DoubleDimension(i));
+  }
+  for (const double subtle : SubtleDoubles()) {
+    wire::AbstractType value = ValueInside(space, 0);
+    bool any = false;
+    for (std::size_t i = 0; i < space.NumDoubleDimensions(); ++i)
+      if (Inside(space.DoubleDimension(i), subtle)) value.doubles[i] = subtle, any = true;
+    if (any) values.push_back(std::move(value));
+  }
+  return values;
+}
+
+std::vector<double> ExtremeRewardsInside(const taskspec::DoubleRange& rewards) {
+  std::vector<double> values{Lowest(rewards), Highest(rewards)};
+  for (const double subtle : SubtleDoubles())
+    if (Inside(rewards, subtle)) values.push_back(subtle);
+  return values;
+}
+
 std::vector<std::int32_t> ExtremeInts() {
   return {std::numeric_limits<std::int32_t>::min(), std::numeric_limits<std::int32_t>::max(), -1, 0};
 }

@@ -40,6 +40,17 @@ taskspec::Space Widened(taskspec::Space space);
 taskspec::Space LargeSpaceLike(const taskspec::Space& like);
 inline constexpr std::size_t kLargeWireBytes = 600'012;
 
+// The extreme values a task spec allows, each a whole observation: every int dimension at its
+// lowest allowed value, then every one at its highest ((0 49) gives 0 and 49; an infinite or
+// UNSPEC end gives the int32 limit); the same for the doubles (an infinite or UNSPEC end gives
+// -+DBL_MAX, a finite one itself), then -0.0 and the smallest denormal in every double dimension
+// whose range holds them. Dimensions of the other kind keep ValueInside(space, 0).
+std::vector<wire::AbstractType> ExtremeIntsInside(const taskspec::Space& space);
+std::vector<wire::AbstractType> ExtremeDoublesInside(const taskspec::Space& space);
+// The REWARDS range's extremes in the same way: its ends (-+DBL_MAX where infinite or UNSPEC),
+// then -0.0 and the smallest denormal when the range holds them.
+std::vector<double> ExtremeRewardsInside(const taskspec::DoubleRange& rewards);
+
 // INT32_MIN, INT32_MAX and -1, 0 (around the sign) for the ints.
 std::vector<std::int32_t> ExtremeInts();
 // +0.0, -0.0, the smallest denormal, +-DBL_MAX, +-infinity and a quiet NaN.

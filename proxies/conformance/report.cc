@@ -11,6 +11,7 @@ std::string_view VerdictName(Verdict verdict) {
     case Verdict::kPass: return "PASS";
     case Verdict::kFail: return "FAIL";
     case Verdict::kSkip: return "SKIP";
+    case Verdict::kRefused: return "REFUSED";
   }
   return "?";
 }
@@ -31,13 +32,15 @@ std::string FormatTable(const Report& report) {
     text.resize(std::max(text.size(), width), ' ');
     return text;
   };
-  std::string out = padded("check", name_width) + "  result  why\n";
+  std::string out = padded("check", name_width) + "  " + padded("result", 7) + " why\n";
   for (const CheckRow& row : report.rows())
-    out += padded(row.name, name_width) + "  " + std::string(VerdictName(row.verdict)) + "    " + row.why + "\n";
+    out += padded(row.name, name_width) + "  " + padded(std::string(VerdictName(row.verdict)), 7) + " " + row.why + "\n";
   for (const std::string& note : report.notes()) out += "note: " + note + "\n";
   out += report.component() + ": " + std::to_string(report.Count(Verdict::kPass)) + " passed, " +
          std::to_string(report.Count(Verdict::kFail)) + " failed, " + std::to_string(report.Count(Verdict::kSkip)) +
-         " skipped\n";
+         " skipped" +
+         (report.Count(Verdict::kRefused) ? ", " + std::to_string(report.Count(Verdict::kRefused)) + " refused" : "") +
+         "\n";
   return out;
 }
 

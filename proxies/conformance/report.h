@@ -12,9 +12,12 @@
 
 namespace rlbridge::conformance {
 
-enum class Verdict : std::uint8_t { kPass, kFail, kSkip };
+// kRefused: the component closed the connection in answer to a probe beyond the task spec it
+// declared or was given (battery.h says which probes those are). Not a failure: RL-Glue has no
+// error reply, so a close is the only way to refuse. The session ends there.
+enum class Verdict : std::uint8_t { kPass, kFail, kSkip, kRefused };
 
-std::string_view VerdictName(Verdict verdict);  // "PASS", "FAIL", "SKIP"
+std::string_view VerdictName(Verdict verdict);  // "PASS", "FAIL", "SKIP", "REFUSED"
 
 struct CheckRow {
   std::string name;

@@ -10,6 +10,10 @@ that fault fails and says why:
   terminal-two     environment: answers every kEnvStep with terminal = 2
   unknown-code     experiment: sends RL_init, then a frame with the undefined code 99
   step-first       experiment: RL_init, RL_step (no RL_start: legal but senseless), RL_cleanup
+  crash-on-empty-action       environment: answers every request, but dies (closes without a
+                              reply) on an empty action, as the reference C skeleton segfaults
+  crash-on-empty-observation  agent: answers every request, but dies on an empty observation
+  close-on-end     agent: closes the connection instead of answering kAgentEnd
 """
 import argparse
 import socket
@@ -81,12 +85,27 @@ def env_reply(mode: str, code: int) -> bytes:
     return frame(code)
 
 
+EMPTY_TYPE = struct.pack(">III", 0, 0, 0)
+
+
+def dies_here(mode: str, code: int, payload: bytes) -> bool:
+    """Whether this request ends the peer the way a crash does: a close, no reply."""
+    if mode == "crash-on-empty-action":
+        return code == ENV_STEP and payload == EMPTY_TYPE
+    if mode == "crash-on-empty-observation":
+        return (code == AGENT_START and payload == EMPTY_TYPE) or (code == AGENT_STEP and payload[8:] == EMPTY_TYPE)
+    return mode == "close-on-end" and code == AGENT_END
+
+
 def serve(sock: socket.socket, mode: str, role_code: int) -> int:
     while True:
         try:
             code, payload = recv_frame(sock)
         except (EOFError, ConnectionError):
             return 0
+        if dies_here(mode, code, payload):
+            sock.close()
+            return 1
         if code == RL_TERM:
             sock.sendall(frame(RL_TERM))
             return 0
@@ -98,10 +117,12 @@ def serve(sock: socket.socket, mode: str, role_code: int) -> int:
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("mode", choices=("wrong-step-code", "java-utf16", "hang-on-step", "terminal-two",
-                                         "unknown-code", "step-first"))
+                                         "unknown-code", "step-first", "crash-on-empty-action",
+                                         "crash-on-empty-observation", "close-on-end"))
     parser.add_argument("--port", type=int, required=True)
     args = parser.parse_args()
-    role_code = {"terminal-two": ENV_CONNECTION, "unknown-code": EXPERIMENT_CONNECTION,
+    role_code = {"terminal-two": ENV_CONNECTION, "crash-on-empty-action": ENV_CONNECTION,
+                 "unknown-code": EXPERIMENT_CONNECTION,
                  "step-first": EXPERIMENT_CONNECTION}.get(args.mode, AGENT_CONNECTION)
     # The checker is already listening when it prints its port, so one connect suffices.
     sock = socket.create_connection(("127.0.0.1", args.port))

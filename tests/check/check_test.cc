@@ -124,6 +124,70 @@ TEST(CheckExperiment, RlbridgeExperimentPasses) {
   ExpectRow(run, "commands exercised", "PASS", "kRLInit x1");
 }
 
+// ---- Extreme values are the task spec's own bounds.
+
+// The served Q-learning agent refuses a state outside the range agent_init described, so it takes
+// the extreme values only if they agree with the spec.
+const std::string kGridSizedSpec =
+    "VERSION RL-Glue-3.0 PROBLEMTYPE episodic DISCOUNTFACTOR 0.9 OBSERVATIONS INTS (0 49) ACTIONS INTS (0 3) "
+    "REWARDS (-1 1)";
+
+TEST(CheckAgent, ExtremeObservationsAreTheTaskSpecsOwnBounds) {
+  const CheckRun run = RunCheck("agent", {"--task-spec", kGridSizedSpec},
+                                [](std::uint16_t port) { return Rlbridge({"serve-agent", "q-learning"}, port); });
+  ExpectNoFailure(run);
+  ExpectRow(run, "extreme ints in observations", "PASS", "at the spec's bounds, [0], [49]");
+  EXPECT_EQ(run.Row("extreme ints in observations")["why"].get<std::string>().find("2147483648"), std::string::npos)
+      << run.Table();
+  ExpectRow(run, "extreme rewards", "PASS", "-1, 1, -0");
+}
+
+TEST(CheckAgent, WidenExtremesSendsTheInt32LimitsAsAProbe) {
+  const CheckRun run = RunCheck("agent", {"--task-spec", kGridSizedSpec, "--widen-extremes"},
+                                [](std::uint16_t port) { return Rlbridge({"serve-agent", "q-learning"}, port); });
+  ExpectNoFailure(run);
+  ExpectRow(run, "extreme ints in observations", "REFUSED", "the component closed the connection");
+  ExpectRow(run, "agent_message UTF-8", "PASS", "");
+}
+
+// ---- A dropped connection scores the same in both batteries: a close in answer to a probe
+// beyond the spec is REFUSED, the probes run after every nominal check, the empty one last.
+
+TEST(CheckEnvironment, EnvironmentDyingOnTheEmptyActionIsRefusedAfterEveryOtherCheckRan) {
+  const CheckRun run =
+      RunCheck("environment", {}, [](std::uint16_t port) { return Broken("crash-on-empty-action", port); });
+  ExpectNoFailure(run);
+  ExpectRow(run, "env_message UTF-8", "PASS", "");
+  ExpectRow(run, "extreme action values", "PASS", "answered 13");
+  ExpectRow(run, "600 KB action", "PASS", "answered 13");
+  ExpectRow(run, "empty action", "REFUSED", "the component closed the connection");
+  ExpectRow(run, "kRLTerm answer", "SKIP", "'empty action' ended the session");
+}
+
+TEST(CheckAgent, AgentDyingOnTheEmptyObservationIsRefusedAfterEveryOtherCheckRan) {
+  const CheckRun run =
+      RunCheck("agent", {}, [](std::uint16_t port) { return Broken("crash-on-empty-observation", port); });
+  ExpectNoFailure(run);
+  ExpectRow(run, "extreme rewards", "PASS", "");
+  ExpectRow(run, "600 KB observation", "PASS", "600012 bytes");
+  ExpectRow(run, "empty observation", "REFUSED", "the component closed the connection");
+  ExpectRow(run, "kRLTerm answer", "SKIP", "'empty observation' ended the session");
+}
+
+TEST(CheckAgent, CloseInAnswerToANominalRequestFails) {
+  const CheckRun run = RunCheck("agent", {}, [](std::uint16_t port) { return Broken("close-on-end", port); });
+  EXPECT_EQ(run.exit_code, 1) << run.Table();
+  ExpectRow(run, "agent_end", "FAIL", "closed the connection instead of answering");
+  ExpectRow(run, "agent_cleanup", "SKIP", "'agent_end' ended the session");
+}
+
+TEST(CheckEnvironment, ServedGridRefusesTheExtremeActionsAndPassesTheRest) {
+  const CheckRun run = RunCheck("environment", {}, [](std::uint16_t port) { return Rlbridge({"serve-env", "grid"}, port); });
+  ExpectNoFailure(run);
+  ExpectRow(run, "env_message UTF-8", "PASS", "");
+  ExpectRow(run, "extreme action values", "REFUSED", "the component closed the connection");
+}
+
 // ---- Components that do not conform: the specific check fails, saying why.
 
 TEST(CheckAgent, WrongReplyCodeToAgentStepFailsAgentStep) {

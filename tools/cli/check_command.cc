@@ -37,6 +37,7 @@ struct CheckFlags {
   std::string task_spec{conformance::kDefaultAgentTaskSpec};
   std::uint32_t max_steps = 1000;
   bool json = false;
+  bool widen_extremes = false;
 };
 
 std::chrono::milliseconds Milliseconds(double seconds) {
@@ -49,6 +50,7 @@ int RunCheck(const CheckFlags& flags) {
   options.reply_timeout = Milliseconds(flags.reply_timeout_seconds);
   options.agent_task_spec = flags.task_spec;
   options.max_env_steps = flags.max_steps;
+  options.widen_extremes = flags.widen_extremes;
   conformance::ProbeLink link;
   std::uint16_t port = 0;
   try {
@@ -96,6 +98,7 @@ void AddCheckCommand(CLI::App& root, int& exit_code) {
       ->capture_default_str()
       ->check(CLI::Range(1u, 10'000'000u));
   command->add_flag("--json", flags->json, "print the table as JSON");
+  command->add_flag("--widen-extremes", flags->widen_extremes, "agent: extreme values beyond the task spec (int32 limits, infinities, nan) instead of its bounds");
   command->callback([flags, &exit_code] { exit_code = RunCheck(*flags); });
 }
 
