@@ -1,6 +1,7 @@
 # codec tests: one rlbridge_add_test per binary.
 rlbridge_add_test(wire_unit_tests
   SOURCES wire_layout_test.cc wire_frame_decoder_test.cc wire_parse_test.cc wire_format_test.cc wire_transcript_test.cc
+          wire_double_exact_test.cc
   LIBS rlbridge_codec LABELS unit)
 
 rlbridge_add_test(taskspec_test

@@ -144,9 +144,9 @@ TEST(ExperimentTest, StopTokenEndsTheRunBetweenStepsAndDeliversTheEnd) {
 }
 
 TEST(ExperimentTest, ComponentFailureEndsTheRunWithWhoWhereAndWhy) {
-  auto corridor = std::make_unique<Corridor>();
-  corridor->FailAtStep(5);
   CallLog log;
+  auto corridor = std::make_unique<Corridor>(&log);
+  corridor->FailAtStep(5);
   Experiment<int, int> experiment(std::make_unique<RightWalker>(&log), std::move(corridor));
   RecordingObserver observer(&log);
   ExperimentObserver* observers[] = {&observer};
@@ -156,7 +156,64 @@ TEST(ExperimentTest, ComponentFailureEndsTheRunWithWhoWhereAndWhy) {
             "episode 2, step 2: environment PerformAction failed: link to the robot lost; run ended, ExperimentEnded "
             "delivered");
   EXPECT_EQ(result.total_steps, 4);
-  EXPECT_THAT(std::vector<std::string>(log.end() - 2, log.end()), ElementsAre("agent.ExperimentEnded", "obs.ExperimentEnded"));
+  // Both components hear the end after the failure, then the observers: the environment too,
+  // though it is the one that failed.
+  EXPECT_THAT(std::vector<std::string>(log.end() - 3, log.end()),
+              ElementsAre("agent.ExperimentEnded", "env.ExperimentEnded", "obs.ExperimentEnded"));
+}
+
+// An agent that logs its end and fails on its first action.
+class BrokenAgent final : public Agent<int, int> {
+ public:
+  explicit BrokenAgent(CallLog* log) : log_(log) {}
+  void ExperimentStarted(const EnvironmentDescription<int, int>&) override {}
+  void EpisodeStarted(const State<int>&) override {}
+  const Action<int>& GetActionWhenLearning(const State<int>&) override {
+    throw std::runtime_error("policy table corrupt");
+  }
+  void Learn(const Sample<int, int>&) override {}
+  void EpisodeEnded() override {}
+  void ExperimentEnded() override { log_->push_back("agent.ExperimentEnded"); }
+  const Action<int>& GetActionWhenNotLearning(const State<int>&) override { return action_; }
+
+ private:
+  CallLog* log_;
+  Action<int> action_{1};
+};
+
+TEST(ExperimentTest, AgentFailureStillDeliversExperimentEndedToTheEnvironment) {
+  CallLog log;
+  Experiment<int, int> experiment(std::make_unique<BrokenAgent>(&log), std::make_unique<Corridor>(&log));
+  const RunResult result = experiment.Run({});
+  EXPECT_EQ(result.outcome, RunResult::Outcome::kFailed);
+  EXPECT_THAT(result.error, HasSubstr("agent GetActionWhenLearning failed: policy table corrupt"));
+  EXPECT_THAT(log, ElementsAre("env.StartEpisode", "agent.ExperimentEnded", "env.ExperimentEnded"));
+}
+
+// An agent whose actions have more dimensions than the environment's action space.
+class TwoDimensionalWalker final : public Agent<int, int> {
+ public:
+  void ExperimentStarted(const EnvironmentDescription<int, int>&) override {}
+  void EpisodeStarted(const State<int>&) override {}
+  const Action<int>& GetActionWhenLearning(const State<int>&) override { return action_; }
+  void Learn(const Sample<int, int>&) override {}
+  void EpisodeEnded() override {}
+  void ExperimentEnded() override {}
+  const Action<int>& GetActionWhenNotLearning(const State<int>&) override { return action_; }
+
+ private:
+  Action<int> action_{1, 1};
+};
+
+TEST(ExperimentTest, ActionOfTheWrongDimensionalityFailsTheRunBeforeTheEnvironmentSeesIt) {
+  CallLog log;
+  Experiment<int, int> experiment(std::make_unique<TwoDimensionalWalker>(), std::make_unique<Corridor>(&log));
+  const RunResult result = experiment.Run({});
+  EXPECT_EQ(result.outcome, RunResult::Outcome::kFailed);
+  EXPECT_THAT(result.error, HasSubstr("returned an action of 2 dimensions;"));
+  EXPECT_THAT(result.error, HasSubstr("action space has 1"));
+  EXPECT_EQ(result.total_steps, 0);
+  EXPECT_EQ(std::count(log.begin(), log.end(), "env.PerformAction"), 0);
 }
 
 TEST(ExperimentTest, ObserverExceptionPropagatesAfterComponentsHearTheEnd) {

@@ -324,6 +324,20 @@ TEST_F(RelayTest, ExperimentalEnvStartAndEnvStepKeepTheCounters) {
   EXPECT_EQ(Return(), 1.0);
 }
 
+// PROTOCOL.md §5: RL_env_start sets total_reward = 0 and num_steps = 1, as RL_start does, so a
+// return earned before it is not carried into the next episode.
+TEST_F(RelayTest, ExperimentalEnvStartResetsTheReturnAndTheStepCount) {
+  Run(wire::RLInit{});
+  Run(wire::RLStart{});
+  for (int i = 0; i < 5; ++i) Step();
+  ASSERT_EQ(Return(), 1.0);
+  RunAs<wire::RLEnvStartReply>(wire::RLEnvStart{});
+  EXPECT_EQ(Return(), 0.0);
+  EXPECT_EQ(NumSteps(), 1);
+  for (int i = 0; i < 5; ++i) Run(wire::RLEnvStep{Ints({0})});
+  EXPECT_EQ(Return(), 1.0);
+}
+
 TEST_F(RelayTest, ExperimentalAgentCallsForwardWithoutCounting) {
   auto start = RunAs<wire::RLAgentStartReply>(wire::RLAgentStart{Ints({7})});
   EXPECT_EQ(start.action, Ints({101}));
