@@ -16,6 +16,7 @@
 #include <utility>
 
 #include "codec/taskspec/taskspec.h"
+#include "tests/support/shared_data.h"
 
 namespace rlbridge::taskspec {
 namespace {
@@ -264,14 +265,14 @@ int CheckCaseFile(const std::string& file, const json& cases) {
 TEST(TaskSpecReferenceCases, EveryCollectedStringParsesAsTheReferenceParsersSay) {
   std::string cases_why_not;
   const std::optional<json> cases = LoadCases("taskspec_cases.json", cases_why_not);
-  if (!cases) GTEST_SKIP() << cases_why_not;
+  if (!cases) RLBRIDGE_SHARED_DATA_MISSING(cases_why_not);
   EXPECT_EQ(CheckCaseFile("taskspec_cases.json", *cases), 26);
 }
 
 TEST(TaskSpecReferenceCases, EveryProbeStringParsesAsTheReferenceParsersSay) {
   std::string cases_why_not;
   const std::optional<json> cases = LoadCases("probe_edge_cases.json", cases_why_not);
-  if (!cases) GTEST_SKIP() << cases_why_not;
+  if (!cases) RLBRIDGE_SHARED_DATA_MISSING(cases_why_not);
   EXPECT_EQ(CheckCaseFile("probe_edge_cases.json", *cases), 19);
 }
 
@@ -290,10 +291,10 @@ void CheckRoundTripOfEveryParsedCase(const json& cases) {
 TEST(TaskSpecReferenceCases, EmitOfEveryParsedCaseParsesBackEqual) {
   std::string cases_why_not;
   const std::optional<json> cases = LoadCases("taskspec_cases.json", cases_why_not);
-  if (!cases) GTEST_SKIP() << cases_why_not;
+  if (!cases) RLBRIDGE_SHARED_DATA_MISSING(cases_why_not);
   std::string probes_why_not;
   const std::optional<json> probes = LoadCases("probe_edge_cases.json", probes_why_not);
-  if (!probes) GTEST_SKIP() << probes_why_not;
+  if (!probes) RLBRIDGE_SHARED_DATA_MISSING(probes_why_not);
   CheckRoundTripOfEveryParsedCase(*cases);
   CheckRoundTripOfEveryParsedCase(*probes);
 }
@@ -324,10 +325,10 @@ void CheckReferenceEncoderOutputs(const json& cases) {
 TEST(TaskSpecReferenceCases, ReferenceEncoderOutputsParseToTheSameValues) {
   std::string cases_why_not;
   const std::optional<json> cases = LoadCases("taskspec_cases.json", cases_why_not);
-  if (!cases) GTEST_SKIP() << cases_why_not;
+  if (!cases) RLBRIDGE_SHARED_DATA_MISSING(cases_why_not);
   std::string probes_why_not;
   const std::optional<json> probes = LoadCases("probe_edge_cases.json", probes_why_not);
-  if (!probes) GTEST_SKIP() << probes_why_not;
+  if (!probes) RLBRIDGE_SHARED_DATA_MISSING(probes_why_not);
   CheckReferenceEncoderOutputs(*cases);
   CheckReferenceEncoderOutputs(*probes);
 }
@@ -353,10 +354,10 @@ void CheckEmitAgainstReferenceEncoder(const std::string& file, const json& cases
 TEST(TaskSpecReferenceCases, EmitMatchesTheReferenceEncoderWhereItsOutputParses) {
   std::string cases_why_not;
   const std::optional<json> cases = LoadCases("taskspec_cases.json", cases_why_not);
-  if (!cases) GTEST_SKIP() << cases_why_not;
+  if (!cases) RLBRIDGE_SHARED_DATA_MISSING(cases_why_not);
   std::string probes_why_not;
   const std::optional<json> probes = LoadCases("probe_edge_cases.json", probes_why_not);
-  if (!probes) GTEST_SKIP() << probes_why_not;
+  if (!probes) RLBRIDGE_SHARED_DATA_MISSING(probes_why_not);
   CheckEmitAgainstReferenceEncoder("taskspec_cases.json", *cases);
   CheckEmitAgainstReferenceEncoder("probe_edge_cases.json", *probes);
 }
@@ -366,7 +367,7 @@ TEST(TaskSpecReferenceCases, EmitMatchesTheReferenceEncoderWhereItsOutputParses)
 TEST(TaskSpecReferenceCases, DotRlEncoderStringsParseWithoutTheExtraKeyword) {
   std::string why_not;
   const auto text = ReadShared("golden/taskspec_strings.txt", why_not);
-  if (!text) GTEST_SKIP() << why_not;
+  if (!text) RLBRIDGE_SHARED_DATA_MISSING(why_not);
   std::istringstream lines(*text);
   std::string line;
   int checked = 0;

@@ -2,29 +2,9 @@
 // vectors are all reused. Counted with a replaced global operator new, so this is its own binary.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
 #include "codec/wire/encoder.h"
 #include "codec/wire/parse.h"
-
-namespace {
-std::atomic<std::size_t> g_allocations{0};
-}  // namespace
-
-// noinline: kept out of line so the compiler does not pair an inlined malloc/free with the
-// allocator's new/delete and warn about a mismatch that is not there.
-[[gnu::noinline]] void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-[[gnu::noinline]] void* operator new[](std::size_t size) { return operator new(size); }
-[[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
-[[gnu::noinline]] void operator delete[](void* p) noexcept { std::free(p); }
-[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-[[gnu::noinline]] void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#include "tests/support/counting_allocator.h"
 
 namespace rlbridge::wire {
 namespace {
@@ -45,18 +25,21 @@ template <class Round>
 std::size_t AllocationsWhenWarm(Round round) {
   bool ok = true;
   for (int i = 0; i < kWarmUp; ++i) ok = round() && ok;
-  const std::size_t before = g_allocations.load();
-  for (int i = 0; i < kIterations; ++i) ok = round() && ok;
-  const std::size_t after = g_allocations.load();
+  long allocations = 0;
+  {
+    rlbridge::testing::CountAllocations counting;
+    for (int i = 0; i < kIterations; ++i) ok = round() && ok;
+    allocations = counting.Count();
+  }
   EXPECT_TRUE(ok) << "a round failed to decode what it encoded";
-  return after - before;
+  return static_cast<std::size_t>(allocations);
 }
 
 TEST(WireAllocation, CounterSeesTheColdEncoderGrow) {
   Encoder encoder;
-  const std::size_t before = g_allocations.load();
+  rlbridge::testing::CountAllocations counting;
   encoder.Encode(AgentStep{.reward = 1.0, .observation = {}});
-  EXPECT_GE(g_allocations.load() - before, 1u) << "the counter must see the first buffer allocation";
+  EXPECT_GE(counting.Count(), 1) << "the counter must see the first buffer allocation";
 }
 
 TEST(WireAllocation, WarmAgentStepEncodeDecodeLoopDoesNotAllocate) {

@@ -16,6 +16,7 @@
 #include "codec/wire/transcript.h"
 #include "codec/wire/transcript_replay.h"
 #include "tests/codec/wire_test_util.h"
+#include "tests/support/shared_data.h"
 
 namespace rlbridge::wire {
 namespace {
@@ -208,7 +209,7 @@ void ReplayConnection(const fs::path& path, Totals& totals) {
 }
 
 TEST(WireReplay, EveryConnectionTranscriptDecodesAndReencodesByteForByte) {
-  if (!fs::exists(kTraces)) GTEST_SKIP() << "reference traces not found at " << kTraces << " (RLBRIDGE_SHARED_DIR)";
+  RLBRIDGE_SKIP_WITHOUT_SHARED(kTraces);
   const auto paths = TracesMatching(std::regex(R"(.*\.conn[0-9]+-[a-z]+\.txt)"));
   Totals totals;
   for (const auto& path : paths) {
@@ -227,7 +228,7 @@ TEST(WireReplay, EveryConnectionTranscriptDecodesAndReencodesByteForByte) {
 }
 
 TEST(WireReplay, SessionTranscriptsReplayWithTheSameErrors) {
-  if (!fs::exists(kTraces)) GTEST_SKIP() << "reference traces not found at " << kTraces << " (RLBRIDGE_SHARED_DIR)";
+  RLBRIDGE_SKIP_WITHOUT_SHARED(kTraces);
   std::size_t frames = 0, frame_lines = 0;
   std::vector<ErrorKind> kinds;
   for (const auto& path : TracesMatching(std::regex(R"(.*\.session\.txt)"))) {

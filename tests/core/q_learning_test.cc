@@ -12,6 +12,7 @@
 #include "core/experiment.h"
 #include "environments/grid.h"
 #include "tests/core/scripted_rng.h"
+#include "tests/support/shared_data.h"
 
 namespace rlbridge {
 namespace {
@@ -130,17 +131,23 @@ struct GoldenQLearning {
   double sum_of_q = 0;
 };
 
+const std::filesystem::path kGoldenFile = testing::SharedPath("golden/golden_traces.txt");
+
+// The Q-learning section of the golden file, or nullopt when the section is missing or no longer
+// parses (the file being there, that is a failure, not a skip).
 std::optional<GoldenQLearning> ReadGolden() {
-  std::ifstream file(std::filesystem::path(RLBRIDGE_SHARED_DIR) / "golden" / "golden_traces.txt");
+  std::ifstream file(kGoldenFile);
   if (!file) return std::nullopt;
   std::string line;
   while (std::getline(file, line) && line.rfind("== QLearning (defaults) on Grid Simple", 0) != 0) {
   }
+  if (!file) return std::nullopt;
   GoldenQLearning golden;
   std::getline(file, line);
   static const std::regex pair(R"(\((\d+),(-?\d+)\))");
   for (auto it = std::sregex_iterator(line.begin(), line.end(), pair); it != std::sregex_iterator(); ++it)
     golden.episodes.emplace_back(std::stoi((*it)[1]), std::stoi((*it)[2]));
+  if (golden.episodes.empty()) return std::nullopt;
   std::getline(file, line);
   std::smatch sum;
   if (!std::regex_search(line, sum, std::regex(R"(sum\(Q\)=(\S+))"))) return std::nullopt;
@@ -184,8 +191,10 @@ GoldenRun RunGoldenSetup(bool lazy_episode_end) {
 // those 30 episodes, i.e. without the extra step dotRL's lazy loop takes (the harness stopped
 // before it), which is what the eager loop computes.
 TEST(QLearningTest, ReproducesDotRLsGoldenTraceOnGridSimple) {
+  RLBRIDGE_SKIP_WITHOUT_SHARED(kGoldenFile);
   auto golden = ReadGolden();
-  if (!golden) GTEST_SKIP() << "golden trace not found under " << RLBRIDGE_SHARED_DIR << "/golden; skipping";
+  ASSERT_TRUE(golden) << "the 'QLearning (defaults) on Grid Simple' section of " << kGoldenFile
+                      << " is missing or no longer parses";
   ASSERT_EQ(golden->episodes.size(), 30u);
   GoldenRun eager = RunGoldenSetup(false);
   EXPECT_EQ(eager.episodes, golden->episodes);
@@ -196,8 +205,10 @@ TEST(QLearningTest, ReproducesDotRLsGoldenTraceOnGridSimple) {
 // dotRL's lazy loop gives the same 30 episodes, then one step of episode 31 whose update is the
 // only difference in the table: Σ Q moves by exactly beta * td of that step.
 TEST(QLearningTest, LazyLoopAddsOneUpdateFromTheExtraStep) {
+  RLBRIDGE_SKIP_WITHOUT_SHARED(kGoldenFile);
   auto golden = ReadGolden();
-  if (!golden) GTEST_SKIP() << "golden trace not found under " << RLBRIDGE_SHARED_DIR << "/golden; skipping";
+  ASSERT_TRUE(golden) << "the 'QLearning (defaults) on Grid Simple' section of " << kGoldenFile
+                      << " is missing or no longer parses";
   GoldenRun eager = RunGoldenSetup(false);
   GoldenRun lazy = RunGoldenSetup(true);
   EXPECT_EQ(lazy.episodes, golden->episodes);

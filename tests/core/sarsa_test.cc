@@ -22,27 +22,9 @@
 #include "core/registry.h"
 #include "environments/grid.h"
 #include "tests/core/scripted_rng.h"
+#include "tests/support/counting_allocator.h"
+#include "tests/support/shared_data.h"
 
-namespace {
-bool counting = false;
-long allocations = 0;
-}  // namespace
-
-// These replace the global operators, so free() does match the malloc() in operator new; GCC's
-// -Wmismatched-new-delete cannot see that once std::allocator's calls are inlined.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t size) {
-  if (counting) ++allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
 
 namespace rlbridge {
 namespace {
@@ -241,8 +223,10 @@ struct Golden {
   double sum_of_q = 0;
 };
 
-const std::filesystem::path kGoldenFile = std::filesystem::path(RLBRIDGE_SHARED_DIR) / "golden" / "golden_traces.txt";
+const std::filesystem::path kGoldenFile = testing::SharedPath("golden/golden_traces.txt");
 
+// The SARSA section of the golden file, or nullopt when the section is missing or no longer
+// parses (the file being there, that is a failure, not a skip).
 std::optional<Golden> ReadGolden() {
   std::ifstream file(kGoldenFile);
   if (!file) return std::nullopt;
@@ -255,6 +239,7 @@ std::optional<Golden> ReadGolden() {
   static const std::regex pair(R"(\((\d+),(-?\d+)\))");
   for (auto it = std::sregex_iterator(line.begin(), line.end(), pair); it != std::sregex_iterator(); ++it)
     golden.episodes.emplace_back(std::stoi((*it)[1]), std::stoi((*it)[2]));
+  if (golden.episodes.empty()) return std::nullopt;
   std::getline(file, line);
   std::smatch sum;
   if (!std::regex_search(line, sum, std::regex(R"(sum\(Q\)=(\S+))"))) return std::nullopt;
@@ -299,8 +284,10 @@ GoldenRun RunGoldenSetup(bool carry_action, bool lazy_episode_end) {
 // computes. dotRL carried actions across its five step-limited episodes, so the trace needs the
 // compatibility switch.
 TEST(SarsaTest, ReproducesDotRLsGoldenTraceOnGridSimpleWithTheCarrySwitch) {
+  RLBRIDGE_SKIP_WITHOUT_SHARED(kGoldenFile);
   auto golden = ReadGolden();
-  if (!golden) GTEST_SKIP() << "golden trace not found in " << kGoldenFile << "; skipping";
+  ASSERT_TRUE(golden) << "the 'SARSA (defaults) on Grid Simple' section of " << kGoldenFile
+                      << " is missing or no longer parses";
   ASSERT_EQ(golden->episodes.size(), 30u);
   GoldenRun eager = RunGoldenSetup(true, false);
   EXPECT_EQ(eager.episodes, golden->episodes);
@@ -311,8 +298,10 @@ TEST(SarsaTest, ReproducesDotRLsGoldenTraceOnGridSimpleWithTheCarrySwitch) {
 // The lazy loop gives the same 30 episodes plus one step of episode 31, whose update is the only
 // difference in the table.
 TEST(SarsaTest, LazyLoopAddsOneUpdateFromTheExtraStep) {
+  RLBRIDGE_SKIP_WITHOUT_SHARED(kGoldenFile);
   auto golden = ReadGolden();
-  if (!golden) GTEST_SKIP() << "golden trace not found in " << kGoldenFile << "; skipping";
+  ASSERT_TRUE(golden) << "the 'SARSA (defaults) on Grid Simple' section of " << kGoldenFile
+                      << " is missing or no longer parses";
   GoldenRun eager = RunGoldenSetup(true, false);
   GoldenRun lazy = RunGoldenSetup(true, true);
   EXPECT_EQ(lazy.episodes, golden->episodes);
@@ -323,8 +312,10 @@ TEST(SarsaTest, LazyLoopAddsOneUpdateFromTheExtraStep) {
 // Why the switch exists: with the fix, the first episode after the first step-limited one (the
 // third, 500 steps) already differs from dotRL's.
 TEST(SarsaTest, FixedEpisodeStartDivergesFromTheGoldenTraceAfterTheFirstCutEpisode) {
+  RLBRIDGE_SKIP_WITHOUT_SHARED(kGoldenFile);
   auto golden = ReadGolden();
-  if (!golden) GTEST_SKIP() << "golden trace not found in " << kGoldenFile << "; skipping";
+  ASSERT_TRUE(golden) << "the 'SARSA (defaults) on Grid Simple' section of " << kGoldenFile
+                      << " is missing or no longer parses";
   GoldenRun fixed = RunGoldenSetup(false, false);
   ASSERT_EQ(fixed.episodes.size(), 30u);
   EXPECT_EQ(std::vector(fixed.episodes.begin(), fixed.episodes.begin() + 3),
@@ -342,18 +333,18 @@ long AllocationsInWarmSteps(const char* presentation_steps) {
                                                {"experiment.presentation_steps", presentation_steps}}});
   struct Window final : ExperimentObserver {
     const ReportedValue* total_steps = nullptr;
+    testing::CountingWindow counting;
     void StepDone() override {
       const auto step = static_cast<long>(*total_steps->read());
-      if (step == 1000) allocations = 0, counting = true;
-      if (step == 11000) counting = false;
+      if (step == 1000) counting.Open();
+      if (step == 11000) counting.Close();
     }
   } window;
   window.total_steps = runner->Source("experiment")->Find("total_steps");
   ExperimentObserver* observers[] = {&window};
   RunResult result = runner->Run(observers);
-  counting = false;
   EXPECT_EQ(result.total_steps, 12000);
-  return allocations;
+  return window.counting.Count();
 }
 
 TEST(SarsaTest, WarmStepsAllocateNothing) {
@@ -365,11 +356,13 @@ TEST(SarsaTest, WarmStepsAllocateNothing) {
 std::unique_ptr<std::vector<int>> escaped;
 
 TEST(SarsaTest, TheAllocationCounterSeesAllocations) {
-  counting = true;
-  allocations = 0;
-  escaped = std::make_unique<std::vector<int>>(100);
-  counting = false;
-  EXPECT_EQ(allocations, 2);  // the vector object and its storage
+  long count = 0;
+  {
+    testing::CountAllocations counting;
+    escaped = std::make_unique<std::vector<int>>(100);
+    count = counting.Count();
+  }
+  EXPECT_EQ(count, 2);  // the vector object and its storage
   escaped.reset();
 }
 

@@ -18,6 +18,7 @@
 
 #include "tests/net/support/core_process.h"
 #include "tests/net/support/trace_replay.h"
+#include "tests/support/shared_data.h"
 
 namespace rlbridge::testing {
 namespace {
@@ -45,7 +46,7 @@ class TraceConformance : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(TraceConformance, CoreSendsTheRecordedBytesForTheRecordedClientFrames) {
   const TracesLocation traces = Traces();
-  if (!traces.present) GTEST_SKIP() << "reference traces not found at " << traces.path;
+  if (!traces.present) RLBRIDGE_SHARED_DATA_MISSING("reference traces not found at " + traces.path);
   const wire::Transcript session = LoadSessionTranscript(traces.path, GetParam());
   ASSERT_TRUE(session.ok()) << session.error;
 
@@ -68,7 +69,7 @@ GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(TraceConformance);
 // guards against an index that silently selects nothing.
 TEST(TraceConformanceSelection, SelectsTheNormalAndBenignScenarios) {
   const TracesLocation traces = Traces();
-  if (!traces.present) GTEST_SKIP() << "reference traces not found at " << traces.path;
+  if (!traces.present) RLBRIDGE_SHARED_DATA_MISSING("reference traces not found at " + traces.path);
   const std::vector<std::string> names = NormalScenarios();
   EXPECT_GE(names.size(), 13u + BenignErrorScenarios().size());
   for (const std::string& benign : BenignErrorScenarios()) {
@@ -81,7 +82,7 @@ TEST(TraceConformanceSelection, SelectsTheNormalAndBenignScenarios) {
 // left behind must not show in the next.
 TEST(TraceConformanceSequence, OneCoreServesEveryNormalSessionInTurn) {
   const TracesLocation traces = Traces();
-  if (!traces.present) GTEST_SKIP() << "reference traces not found at " << traces.path;
+  if (!traces.present) RLBRIDGE_SHARED_DATA_MISSING("reference traces not found at " + traces.path);
   CoreProcess core;
   for (const std::string& name : NormalScenarios()) {
     const wire::Transcript session = LoadSessionTranscript(traces.path, name);

@@ -16,27 +16,8 @@
 #include "tests/proxies/proxy_test_components.h"
 #include "tests/proxies/remote_scripts.h"
 #include "tests/proxies/scripted_remote.h"
+#include "tests/support/counting_allocator.h"
 
-namespace {
-thread_local bool counting = false;
-long allocations = 0;  // written only by the thread that counts
-}  // namespace
-
-// These replace the global operators, so free() does match the malloc() in operator new; GCC's
-// -Wmismatched-new-delete cannot see that once std::allocator's calls are inlined.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t size) {
-  if (counting) ++allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
 
 namespace rlbridge::proxies {
 namespace {
@@ -50,13 +31,16 @@ class AllocationWindow final : public ExperimentObserver {
       : total_steps_(values.Find("total_steps")), from_(from), to_(to) {}
   void StepDone() override {
     const long step = static_cast<long>(*total_steps_->read());
-    if (step == from_) allocations = 0, counting = true;
-    if (step == to_) counting = false;
+    if (step == from_) counting_.Open();
+    if (step == to_) counting_.Close();
   }
+  long Count() { return counting_.Count(); }
 
  private:
   const ReportedValue* total_steps_;
   long from_, to_;
+  // The loop thread's allocations only: the scripted remote's thread may allocate as it likes.
+  rlbridge::testing::CountingWindow counting_{rlbridge::testing::Threads::kThisOne};
 };
 
 // A native agent that allocates nothing: always action 1.
@@ -92,7 +76,7 @@ TEST(RLGlueAllocationTest, AgentProxyDoesNotAllocateInWarmSteps) {
   remote.Join();
 
   ASSERT_EQ(result.outcome, RunResult::Outcome::kCompleted) << result.error;
-  EXPECT_EQ(allocations, 0);
+  EXPECT_EQ(window.Count(), 0);
 }
 
 TEST(RLGlueAllocationTest, EnvironmentProxyDoesNotAllocateInWarmSteps) {
@@ -121,7 +105,7 @@ TEST(RLGlueAllocationTest, EnvironmentProxyDoesNotAllocateInWarmSteps) {
   remote.Join();
 
   ASSERT_EQ(result.outcome, RunResult::Outcome::kCompleted) << result.error;
-  EXPECT_EQ(allocations, 0);
+  EXPECT_EQ(window.Count(), 0);
 }
 
 }  // namespace

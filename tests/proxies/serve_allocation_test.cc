@@ -3,43 +3,13 @@
 // replaces operator new.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
-#include <new>
-
 #include "proxies/serve_agent.h"
 #include "proxies/serve_environment.h"
+#include "tests/support/counting_allocator.h"
 
-namespace {
-bool counting = false;
-long allocations = 0;
-}  // namespace
-
-// These replace the global operators, so free() does match the malloc() in operator new; GCC's
-// -Wmismatched-new-delete cannot see that once std::allocator's calls are inlined.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t size) {
-  if (counting) ++allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
 
 namespace rlbridge::proxies {
 namespace {
-
-struct CountAllocations {
-  CountAllocations() {
-    allocations = 0;
-    counting = true;
-  }
-  ~CountAllocations() { counting = false; }
-};
 
 TEST(ServeAllocation, WarmServedGridAndQLearningStepWithoutAllocating) {
   auto grid = MakeServedEnvironment({.name = "grid", .parameters = {{"grid_type", "cichosz-phd"}}});
@@ -68,9 +38,11 @@ TEST(ServeAllocation, WarmServedGridAndQLearningStepWithoutAllocating) {
     }
   };
   run_episodes(2);  // warm: every buffer has reached its size
+  long allocations = 0;
   {
-    CountAllocations window;
+    rlbridge::testing::CountAllocations window;
     run_episodes(5);
+    allocations = window.Count();
   }
   EXPECT_EQ(allocations, 0);
 }
