@@ -721,9 +721,21 @@ HANDSHAKE_CODES = {peer.K_EXPERIMENT_CONNECTION, peer.K_AGENT_CONNECTION,
                    peer.K_ENVIRONMENT_CONNECTION}
 
 
-@unittest.skipUnless(TRACES_DIR.is_dir(), f"reference traces not found at {TRACES_DIR} "
-                     f"(set RLBRIDGE_SHARED_DIR); replay skipped")
+def shared_data_required() -> bool:
+    """RLBRIDGE_REQUIRE_SHARED=1 (tools/setup/test sets it in CI): missing ../shared fails."""
+    return os.environ.get("RLBRIDGE_REQUIRE_SHARED", "") not in ("", "0")
+
+
 class TraceReplayTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        if TRACES_DIR.is_dir():
+            return
+        why = f"reference traces not found at {TRACES_DIR} (set RLBRIDGE_SHARED_DIR)"
+        if shared_data_required():
+            raise AssertionError(why + "; RLBRIDGE_REQUIRE_SHARED=1 (CI) makes missing shared data a failure")
+        raise unittest.SkipTest(why + "; replay skipped (RLBRIDGE_REQUIRE_SHARED=1 makes this a failure)")
+
     def test_every_recorded_payload_decodes_and_reencodes_to_the_same_bytes(self):
         transcripts = sorted(p for p in TRACES_DIR.glob("*.conn*-*.txt")
                              if not p.name.startswith("err-"))
