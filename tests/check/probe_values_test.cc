@@ -56,6 +56,38 @@ TEST(ProbeValues, LargeValueIs600KilobytesOnTheWireForEveryKindOfSpace) {
   EXPECT_EQ(ValueInside(LargeSpaceLike(DefaultSpec().observations), 0).ints.size(), 50'000u);
 }
 
+TEST(ProbeValues, ExtremeIntsAreEachDimensionsOwnBounds) {
+  taskspec::Space space;
+  space.ints.push_back({1, {0, 49}});
+  space.ints.push_back({1, {taskspec::IntBound::NegInf(), 7}});
+  const std::vector<wire::AbstractType> extremes = ExtremeIntsInside(space);
+  ASSERT_EQ(extremes.size(), 2u);
+  EXPECT_EQ(extremes[0].ints, (std::vector<std::int32_t>{0, std::numeric_limits<std::int32_t>::min()}));
+  EXPECT_EQ(extremes[1].ints, (std::vector<std::int32_t>{49, 7}));
+  for (const auto& value : extremes) EXPECT_FALSE(OutsideOf(space, value));
+}
+
+TEST(ProbeValues, ExtremeDoublesAreTheBoundsThenMinusZeroAndADenormalWhereAllowed) {
+  taskspec::Space space;
+  space.doubles.push_back({1, {-1.5, 1.5}});
+  space.doubles.push_back({1, {2.0, taskspec::DoubleBound::PosInf()}});
+  const std::vector<wire::AbstractType> extremes = ExtremeDoublesInside(space);
+  ASSERT_EQ(extremes.size(), 4u);
+  EXPECT_EQ(extremes[0].doubles, (std::vector<double>{-1.5, 2.0}));
+  EXPECT_EQ(extremes[1].doubles, (std::vector<double>{1.5, std::numeric_limits<double>::max()}));
+  EXPECT_TRUE(std::signbit(extremes[2].doubles[0]));  // -0.0 in (-1.5 1.5) only
+  EXPECT_EQ(extremes[3].doubles[0], std::numeric_limits<double>::denorm_min());
+  for (const auto& value : extremes) EXPECT_FALSE(OutsideOf(space, value));
+}
+
+TEST(ProbeValues, ExtremeRewardsAreTheRewardRangesBounds) {
+  EXPECT_EQ(ExtremeRewardsInside({-1.0, 0.0}).size(), 3u);  // -1, 0, -0 (no positive denormal)
+  EXPECT_EQ(ExtremeRewardsInside({-1.0, 0.0})[1], 0.0);
+  const std::vector<double> open = ExtremeRewardsInside({taskspec::DoubleBound::Unspec(), taskspec::DoubleBound::Unspec()});
+  EXPECT_EQ(open.front(), -std::numeric_limits<double>::max());
+  EXPECT_EQ(open[1], std::numeric_limits<double>::max());
+}
+
 TEST(ProbeValues, Utf8MessageIsMultiByteAndValid) {
   EXPECT_TRUE(IsValidUtf8(kUtf8Message));
   EXPECT_FALSE(IsAscii(kUtf8Message));
@@ -74,6 +106,16 @@ TEST(Report, FailureAnywhereFailsTheReportAndSkipsDoNot) {
   EXPECT_TRUE(report.HasFailure());
   EXPECT_NE(FormatTable(report).find("c      FAIL    why"), std::string::npos) << FormatTable(report);
   EXPECT_NE(FormatJson(report).find("\"passed\": false"), std::string::npos);
+}
+
+TEST(Report, RefusalIsNotAFailureAndIsCountedInTheSummary) {
+  Report report("environment");
+  report.Add("a", Verdict::kPass, "ok");
+  report.Add("empty action", Verdict::kRefused, "closed");
+  EXPECT_FALSE(report.HasFailure());
+  EXPECT_NE(FormatTable(report).find("empty action  REFUSED closed"), std::string::npos) << FormatTable(report);
+  EXPECT_NE(FormatTable(report).find("1 passed, 0 failed, 0 skipped, 1 refused"), std::string::npos);
+  EXPECT_NE(FormatJson(report).find("\"result\": \"REFUSED\""), std::string::npos);
 }
 
 }  // namespace
