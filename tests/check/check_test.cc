@@ -55,11 +55,21 @@ TEST(CheckAgent, PythonRandomAgentPassesEveryCheck) {
   const CheckRun run = RunCheck("agent", {}, [](std::uint16_t port) { return Peer({"agent", "--kind", "random"}, port); });
   ExpectNoFailure(run);
   ExpectRow(run, "600 KB observation", "PASS", "600012 bytes");
-  ExpectRow(run, "extreme doubles in observations", "PASS", "nan");
+  ExpectRow(run, "extreme doubles in observations", "PASS", "at the spec's bounds and at -0 and the smallest denormal");
+  ExpectRow(run, "extreme doubles in observations", "PASS", "[-1.5], [1.5], [-0], [4.9406564584124654e-324]");
   // The Python peer echoes messages, so its UTF-8 replies are exercised, and it answers kRLTerm as the C codec does.
   ExpectRow(run, "agent_message UTF-8", "PASS", "valid UTF-8");
   ExpectRow(run, "kRLTerm answer", "PASS", "answered 35, 0");
   EXPECT_EQ(run.report["checks"].size(), 17u) << run.Table();
+}
+
+TEST(CheckAgent, PythonRandomAgentTakesTheWidenedExtremes) {
+  const CheckRun run = RunCheck("agent", {"--widen-extremes"},
+                                [](std::uint16_t port) { return Peer({"agent", "--kind", "random"}, port); });
+  ExpectNoFailure(run);
+  ExpectRow(run, "extreme ints in observations", "PASS", "-2147483648, 2147483647");
+  ExpectRow(run, "extreme doubles in observations", "PASS", "nan");
+  ExpectRow(run, "extreme rewards", "PASS", "beyond REWARDS");
 }
 
 TEST(CheckEnvironment, PythonChainEnvironmentPassesEveryCheck) {
