@@ -34,7 +34,7 @@ Action<int> Torque(int a) { return Action<int>{a}; }
 
 TEST(AcrobotGolden, FromTheConstructorStateWithPositiveTorque) {
   auto trace = ReadGoldenTrace("Acrobot from constructor state (th1=3pi/2, th2=0), action 1 always");
-  if (!trace) GTEST_SKIP() << testing::GoldenSkipMessage();
+  if (!trace) RLBRIDGE_SHARED_DATA_MISSING(testing::GoldenSkipMessage());
   Acrobot env;
   MakeDotRL(env);
   ExpectGoldenTrace(env, *trace, [](int) { return Torque(1); });
@@ -42,7 +42,7 @@ TEST(AcrobotGolden, FromTheConstructorStateWithPositiveTorque) {
 
 TEST(AcrobotGolden, ScriptedStartThenAlternatingTorque) {
   auto trace = ReadGoldenTrace("Acrobot StartEpisode with SeqRandom, actions alternate 0/1");
-  if (!trace) GTEST_SKIP() << testing::GoldenSkipMessage();
+  if (!trace) RLBRIDGE_SHARED_DATA_MISSING(testing::GoldenSkipMessage());
   Acrobot env;
   MakeDotRL(env);
   testing::GoldenRatioRng rng;
@@ -55,7 +55,7 @@ TEST(AcrobotGolden, ScriptedStartThenAlternatingTorque) {
 // it alike; with the default reward the same states pay the tip's height instead.
 TEST(AcrobotGolden, DefaultStartAndHeightRewardOnTheScriptedTrace) {
   auto trace = ReadGoldenTrace("Acrobot StartEpisode with SeqRandom, actions alternate 0/1");
-  if (!trace) GTEST_SKIP() << testing::GoldenSkipMessage();
+  if (!trace) RLBRIDGE_SHARED_DATA_MISSING(testing::GoldenSkipMessage());
   Acrobot env;
   Set(env, "integrator", "dotrl");
   testing::GoldenRatioRng rng;

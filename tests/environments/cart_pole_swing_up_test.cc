@@ -29,7 +29,7 @@ Action<int> Push(int a) { return Action<int>{a}; }
 
 TEST(CartPoleSwingUpGolden, ActionThreeEveryStepUntilItLeavesTheTrack) {
   auto trace = ReadGoldenTrace("CartPoleSwingUp, action 3 (+5 N) always");
-  if (!trace) GTEST_SKIP() << testing::GoldenSkipMessage();
+  if (!trace) RLBRIDGE_SHARED_DATA_MISSING(testing::GoldenSkipMessage());
   CartPoleSwingUp env;
   MakeDotRL(env);
   env.StartEpisode();
@@ -38,7 +38,7 @@ TEST(CartPoleSwingUpGolden, ActionThreeEveryStepUntilItLeavesTheTrack) {
 
 TEST(CartPoleSwingUpGolden, ActionsCyclingZeroToThree) {
   auto trace = ReadGoldenTrace("CartPoleSwingUp, actions cycling 0,1,2,3");
-  if (!trace) GTEST_SKIP() << testing::GoldenSkipMessage();
+  if (!trace) RLBRIDGE_SHARED_DATA_MISSING(testing::GoldenSkipMessage());
   CartPoleSwingUp env;
   MakeDotRL(env);
   env.StartEpisode();
@@ -48,7 +48,7 @@ TEST(CartPoleSwingUpGolden, ActionsCyclingZeroToThree) {
 // The reader's own promise, on which every golden test here relies: with the golden file present,
 // a section it cannot find is an error (the test fails), never a skip.
 TEST(GoldenTraceReader, AMissingSectionIsAnErrorNotASkip) {
-  if (!std::filesystem::exists(testing::kGoldenTraces)) GTEST_SKIP() << testing::GoldenSkipMessage();
+  if (!std::filesystem::exists(testing::kGoldenTraces)) RLBRIDGE_SHARED_DATA_MISSING(testing::GoldenSkipMessage());
   EXPECT_THROW(ReadGoldenTrace("No such environment"), std::runtime_error);
 }
 

@@ -110,7 +110,7 @@ TEST(ContinuousLabyrinthTest, RandomRunsNeverCrossAWallAndStayInsideTheDescripti
 
 // Once ../shared exists, a section that is not there is an error (the golden tests then fail).
 TEST(GoldenTraceReaderTest, AMissingSectionIsAnError) {
-  if (!testing::SharedDirPresent()) GTEST_SKIP() << RLBRIDGE_SHARED_DIR << " is absent";
+  RLBRIDGE_SKIP_WITHOUT_SHARED(testing::SharedPath("golden"));
   testing::GoldenTrace trace;
   EXPECT_NE(testing::LoadGoldenTrace("NoSuchEnvironment", trace), "");
 }

@@ -17,6 +17,8 @@
 #include <string>
 #include <variant>
 
+#include "tests/support/shared_data.h"
+
 #include "codec/taskspec/taskspec.h"
 #include "codec/wire/encoder.h"
 #include "codec/wire/parse.h"
@@ -167,7 +169,7 @@ INSTANTIATE_TEST_SUITE_P(EnvironmentsB, ServedEnvironment,
 
 // The labyrinth is the one of the three dotRL could serve: ours says the same as its task spec.
 TEST(ServedEnvironmentTaskSpec, ContinuousLabyrinthMatchesDotRLsTaskSpec) {
-  if (!std::filesystem::is_directory(RLBRIDGE_SHARED_DIR)) GTEST_SKIP() << RLBRIDGE_SHARED_DIR << " is absent";
+  RLBRIDGE_SKIP_WITHOUT_SHARED(rlbridge::testing::SharedPath("golden"));
   std::ifstream file(std::filesystem::path(RLBRIDGE_SHARED_DIR) / "golden" / "taskspec_strings.txt");
   ASSERT_TRUE(file) << "golden/taskspec_strings.txt missing";
   std::string line;

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "core/types.h"
+#include "tests/support/shared_data.h"
 
 namespace rlbridge::testing {
 
@@ -203,7 +204,6 @@ inline std::string LoadGoldenTrace(std::string_view title, GoldenTrace& trace) {
   }
 }
 
-inline bool SharedDirPresent() { return std::filesystem::is_directory(RLBRIDGE_SHARED_DIR); }
 
 // Relative only: a golden 0 must come out as exactly 0 (the crawling robot's rewards without a
 // clipping penalty are exact zeros in dotRL too).
@@ -216,8 +216,8 @@ inline ::testing::AssertionResult CloseTo(double actual, double golden, double r
 
 }  // namespace rlbridge::testing
 
-// Skips when ../shared is absent; otherwise loads the section or fails the test.
-#define RLBRIDGE_LOAD_GOLDEN(title, trace)                                                          \
-  if (!::rlbridge::testing::SharedDirPresent())                                                     \
-    GTEST_SKIP() << RLBRIDGE_SHARED_DIR << " is absent: golden trace '" << (title) << "' not checked"; \
+// Skips when ../shared is absent (fails under RLBRIDGE_REQUIRE_SHARED=1, as in CI); otherwise loads
+// the section or fails the test.
+#define RLBRIDGE_LOAD_GOLDEN(title, trace)                           \
+  RLBRIDGE_SKIP_WITHOUT_SHARED(::rlbridge::testing::kGoldenTraces);  \
   ASSERT_EQ(::rlbridge::testing::LoadGoldenTrace((title), (trace)), "")

@@ -34,7 +34,7 @@ Action<int> Throttle(int a) { return Action<int>{a}; }
 
 TEST(MountainCarGolden, FullThrottleFromTheValleyWithDotRLsObservation) {
   auto trace = ReadGoldenTrace("MountainCar from (-0.5, 0) [set after StartEpisode], action 2 always");
-  if (!trace) GTEST_SKIP() << testing::GoldenSkipMessage();
+  if (!trace) RLBRIDGE_SHARED_DATA_MISSING(testing::GoldenSkipMessage());
   MountainCar env;
   MakeDotRL(env);
   testing::GoldenRatioRng rng;
@@ -47,7 +47,7 @@ TEST(MountainCarGolden, FullThrottleFromTheValleyWithDotRLsObservation) {
 // The same steps observe the velocity itself by default: its square is the trace's v².
 TEST(MountainCarGolden, DefaultObservationIsTheSignedVelocityOfTheSameTrace) {
   auto trace = ReadGoldenTrace("MountainCar from (-0.5, 0) [set after StartEpisode], action 2 always");
-  if (!trace) GTEST_SKIP() << testing::GoldenSkipMessage();
+  if (!trace) RLBRIDGE_SHARED_DATA_MISSING(testing::GoldenSkipMessage());
   MountainCar env;
   env.PlaceAt(-0.5, 0);
   EXPECT_EQ(env.CurrentState()[0], -0.5);  // fresh
@@ -61,7 +61,7 @@ TEST(MountainCarGolden, DefaultObservationIsTheSignedVelocityOfTheSameTrace) {
 
 TEST(MountainCarGolden, StartDrawsPositionThenVelocityAndDotRLLeavesTheObservationStale) {
   auto section = ReadGoldenSection("MountainCar SeqRandom StartEpisode");
-  if (!section) GTEST_SKIP() << testing::GoldenSkipMessage();
+  if (!section) RLBRIDGE_SHARED_DATA_MISSING(testing::GoldenSkipMessage());
   const std::string& title = section->front();
   const double position = testing::GoldenTitleValue(title, R"(Position=(\S+))");
   const double velocity = testing::GoldenTitleValue(title, R"(Velocity=(\S+))");
@@ -86,7 +86,7 @@ TEST(MountainCarGolden, StartDrawsPositionThenVelocityAndDotRLLeavesTheObservati
 
 TEST(MountainCarGolden, EnergyPumpingReachesTheGoalInDotRLsStepCount) {
   auto section = ReadGoldenSection("MountainCar from (-0.5, 0), energy-pumping policy");
-  if (!section) GTEST_SKIP() << testing::GoldenSkipMessage();
+  if (!section) RLBRIDGE_SHARED_DATA_MISSING(testing::GoldenSkipMessage());
   const std::string& title = section->front();
   const int steps = static_cast<int>(testing::GoldenTitleValue(title, R"(terminal after (\d+) steps)"));
   const double total = testing::GoldenTitleValue(title, R"(return (-?\d+))");

@@ -34,7 +34,7 @@ Action<double> Torques(double a, double b, double c) { return Action<double>{a, 
 
 TEST(RobotWeightliftingGolden, LightLoadFallsUnderZeroTorqueAndCrashes) {
   auto trace = ReadGoldenTrace("RobotWeightlifting, Load=0 (m=0.5), zero torque");
-  if (!trace) GTEST_SKIP() << testing::GoldenSkipMessage();
+  if (!trace) RLBRIDGE_SHARED_DATA_MISSING(testing::GoldenSkipMessage());
   RobotWeightlifting env;
   MakeDotRL(env);
   env.StartEpisodeWithLoad(0);
@@ -43,7 +43,7 @@ TEST(RobotWeightliftingGolden, LightLoadFallsUnderZeroTorqueAndCrashes) {
 
 TEST(RobotWeightliftingGolden, HeavyLoadWithClippedTorquesCrashes) {
   auto trace = ReadGoldenTrace("RobotWeightlifting, Load=3 (m=3.5), u=[50,-50,2]");
-  if (!trace) GTEST_SKIP() << testing::GoldenSkipMessage();
+  if (!trace) RLBRIDGE_SHARED_DATA_MISSING(testing::GoldenSkipMessage());
   RobotWeightlifting env;
   MakeDotRL(env);
   env.StartEpisodeWithLoad(3);
