@@ -6,4 +6,7 @@ add_library(rlbridge_agents OBJECT
   random_agent.cc
   sarsa.cc
 )
-target_link_libraries(rlbridge_agents PUBLIC rlbridge_core)
+target_link_libraries(rlbridge_agents PUBLIC rlbridge_agent_tools rlbridge_core)
+
+# The tools the agents compose (networks, policies, samplers, tabular layout), usable alone.
+add_subdirectory(tools)
