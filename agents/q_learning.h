@@ -1,49 +1,46 @@
 // Tabular Q-learning (Watkins; dotRL's QLearningAgent, COMPONENTS.md §5.1) for discrete states and
-// actions. Q is indexed by (value - min) of the described state and action ranges and starts at 0.
+// actions. Q has one row per state (mixed radix over the described state ranges,
+// agents/tools/tabular_space.h) and one column per action, and starts at 0. The exploration
+// policies are the tabular ones (agents/tools/tabular_policy.h); this class is the update rule.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
+#include "agents/tools/tabular_policy.h"
+#include "agents/tools/tabular_space.h"
 #include "core/component.h"
 
 namespace rlbridge {
 
 class QLearning final : public Agent<int, int> {
  public:
-  enum class ActionSelection { kEpsilonGreedy, kBoltzmann };
-
   QLearning();
   void ExperimentStarted(const EnvironmentDescription<int, int>& description) override;
   const Action<int>& GetActionWhenLearning(const State<int>& state) override;
   void Learn(const Sample<int, int>& sample) override;
   const Action<int>& GetActionWhenNotLearning(const State<int>& state) override;
 
-  double Q(int state, int action) const { return q_[Index(state - state_min_, action - action_min_)]; }
+  // Q of a one-dimensional state.
+  double Q(int state, int action) const { return Row(states_.Index(State<int>{state}))[action - actions_.min]; }
   // The sum over the whole table (the golden traces' Σ Q).
-  double SumOfQ() const;
+  double SumOfQ() const { return SumByRows(q_, actions_.count); }
 
  private:
-  std::size_t Index(int state_index, int action_index) const {
-    return static_cast<std::size_t>(state_index) * action_count_ + action_index;
+  std::span<double> Row(std::int64_t state_index) {
+    return {q_.data() + state_index * actions_.count, static_cast<std::size_t>(actions_.count)};
   }
-  int StateIndex(const State<int>& state) const;
-  int GreedyActionIndex(int state_index) const;
-  double MaxQ(int state_index) const;
-  int BoltzmannActionIndex(int state_index);
+  std::span<const double> Row(std::int64_t state_index) const {
+    return {q_.data() + state_index * actions_.count, static_cast<std::size_t>(actions_.count)};
+  }
   const Action<int>& Emit(int action_index);
 
   Parameter<double> beta_{this, "beta", 0.1, {0, 10}, "learning rate"};
-  Choice<ActionSelection> action_selection_{this,
-                                            "action_selection",
-                                            ActionSelection::kEpsilonGreedy,
-                                            {{"epsilon-greedy", ActionSelection::kEpsilonGreedy},
-                                             {"boltzmann", ActionSelection::kBoltzmann}},
-                                            "exploration while learning"};
-  Parameter<double> epsilon_{this, "epsilon", 0.1, {0, 0.5}, "probability of a uniformly random action (epsilon-greedy)"};
-  Parameter<double> temperature_{this, "temperature", 1, {0, {}}, "Boltzmann temperature; 0 = greedy"};
+  TabularActionSelection selection_{this};
 
+  StateIndexer states_;
+  DiscreteActions actions_;
   std::vector<double> q_;
-  int state_min_ = 0, state_count_ = 0, action_min_ = 0, action_count_ = 0;
   double discount_ = 1;
   double td_ = 0;
   Action<int> action_{0};

@@ -1,5 +1,8 @@
 #include "agents/random_agent.h"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <type_traits>
 
 #include "core/registry.h"
@@ -21,9 +24,12 @@ void RandomAgent<S, A>::ExperimentStarted(const EnvironmentDescription<S, A>& de
 template <class S, class A>
 const Action<A>& RandomAgent<S, A>::GetActionWhenLearning(const State<S>& /*state*/) {
   for (std::size_t i = 0; i < min_.size(); ++i) {
-    if constexpr (std::is_same_v<A, int>)
-      action_[i] = min_[i] + this->rng().NextInt(max_[i] - min_[i] + 1);
-    else
+    if constexpr (std::is_same_v<A, int>) {
+      // floor(u · n) as Rng::NextInt, but in 64 bits: a full int32 range holds 2^32 values.
+      const std::int64_t count = static_cast<std::int64_t>(max_[i]) - min_[i] + 1;
+      const auto offset = static_cast<std::int64_t>(std::floor(this->rng().NextDouble() * static_cast<double>(count)));
+      action_[i] = static_cast<int>(min_[i] + std::min(offset, count - 1));
+    } else
       action_[i] = min_[i] + this->rng().NextDouble() * (max_[i] - min_[i]);
   }
   return action_;

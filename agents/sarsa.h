@@ -1,8 +1,8 @@
 // Tabular SARSA (Rummery & Niranjan; dotRL's SARSAAgent, COMPONENTS.md §5.2) for discrete states and
 // actions: on-policy, so the update bootstraps from Q(s',a') of the action a' the behaviour policy
 // picks for s', and that same a' is the next action taken. Parameters, the reported `td` and both
-// policies are Q-learning's (§5.1). Q is indexed by (value - min) of the described ranges and starts
-// at 0.
+// policies are Q-learning's (§5.1, agents/tools/tabular_policy.h). Q has one row per state (mixed
+// radix over the described state ranges, agents/tools/tabular_space.h) and starts at 0.
 //
 // dotRL's two bookkeeping quirks are fixed (§8):
 // * #29: EpisodeStarted drops the action pre-selected for the last state of an episode that a step
@@ -13,16 +13,17 @@
 //   the pre-selected action, so presentation cannot change the learning run.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
+#include "agents/tools/tabular_policy.h"
+#include "agents/tools/tabular_space.h"
 #include "core/component.h"
 
 namespace rlbridge {
 
 class Sarsa final : public Agent<int, int> {
  public:
-  enum class ActionSelection { kEpsilonGreedy, kBoltzmann };
-
   Sarsa();
   void ExperimentStarted(const EnvironmentDescription<int, int>& description) override;
   void EpisodeStarted(const State<int>& state) override;
@@ -30,36 +31,30 @@ class Sarsa final : public Agent<int, int> {
   void Learn(const Sample<int, int>& sample) override;
   const Action<int>& GetActionWhenNotLearning(const State<int>& state) override;
 
-  double Q(int state, int action) const { return q_[Index(state - state_min_, action - action_min_)]; }
+  // Q of a one-dimensional state.
+  double Q(int state, int action) const { return Row(states_.Index(State<int>{state}))[action - actions_.min]; }
   // The sum over the whole table (the golden traces' Σ Q).
-  double SumOfQ() const;
+  double SumOfQ() const { return SumByRows(q_, actions_.count); }
 
  private:
-  std::size_t Index(int state_index, int action_index) const {
-    return static_cast<std::size_t>(state_index) * action_count_ + action_index;
+  std::span<double> Row(std::int64_t state_index) {
+    return {q_.data() + state_index * actions_.count, static_cast<std::size_t>(actions_.count)};
   }
-  int StateIndex(const State<int>& state) const;
-  int GreedyActionIndex(int state_index) const;
-  int BoltzmannActionIndex(int state_index);
-  int BehaviourActionIndex(int state_index);
+  std::span<const double> Row(std::int64_t state_index) const {
+    return {q_.data() + state_index * actions_.count, static_cast<std::size_t>(actions_.count)};
+  }
 
   Parameter<double> beta_{this, "beta", 0.1, {0, 10}, "learning rate"};
-  Choice<ActionSelection> action_selection_{this,
-                                            "action_selection",
-                                            ActionSelection::kEpsilonGreedy,
-                                            {{"epsilon-greedy", ActionSelection::kEpsilonGreedy},
-                                             {"boltzmann", ActionSelection::kBoltzmann}},
-                                            "exploration while learning"};
-  Parameter<double> epsilon_{this, "epsilon", 0.1, {0, 0.5}, "probability of a uniformly random action (epsilon-greedy)"};
-  Parameter<double> temperature_{this, "temperature", 1, {0, {}}, "Boltzmann temperature; 0 = greedy"};
+  TabularActionSelection selection_{this};
   Parameter<bool> carry_action_across_episodes_{
       this, "carry_action_across_episodes", false,
       "dotRL's quirk (COMPONENTS.md §8 #29): the action picked for the last state of a step-limited episode "
       "is the next episode's first action (old traces only)",
       Changeable::kBeforeStart};
 
+  StateIndexer states_;
+  DiscreteActions actions_;
   std::vector<double> q_;
-  int state_min_ = 0, state_count_ = 0, action_min_ = 0, action_count_ = 0;
   double discount_ = 1;
   double td_ = 0;
   // The learning run's next action, chosen in Learn for s' (or in GetActionWhenLearning when none is

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <initializer_list>
 #include <optional>
 #include <span>
@@ -123,11 +124,12 @@ struct SpaceDescription {
   // Bounds that a component cannot work without; the error names who needed them.
   T Min(std::size_t i, const std::string& who) const { return Require(dimensions.at(i).min, i, "minimum", who); }
   T Max(std::size_t i, const std::string& who) const { return Require(dimensions.at(i).max, i, "maximum", who); }
-  // A discrete dimension holds the ints min..max inclusive (COMPONENTS.md §2.3).
-  int Count(std::size_t i, const std::string& who) const
+  // A discrete dimension holds the ints min..max inclusive (COMPONENTS.md §2.3); counted in 64 bits,
+  // since a full int32 range holds 2^32 values.
+  std::int64_t Count(std::size_t i, const std::string& who) const
     requires std::is_same_v<T, int>
   {
-    return Max(i, who) - Min(i, who) + 1;
+    return static_cast<std::int64_t>(Max(i, who)) - Min(i, who) + 1;
   }
 
  private:

@@ -5,5 +5,7 @@ add_library(rlbridge_agent_tools STATIC
   input_normalisation.cc
   mlp.cc
   samplers.cc
+  tabular_policy.cc
+  tabular_space.cc
 )
 target_link_libraries(rlbridge_agent_tools PUBLIC rlbridge_core Eigen3::Eigen)

@@ -1,2 +1,8 @@
 # agents/ and agents/tools/ tests.
 rlbridge_add_test(agents_tools_test SOURCES mlp_test.cc samplers_test.cc LIBS rlbridge_agent_tools LABELS unit)
+rlbridge_add_test(agents_tabular_test SOURCES tabular_test.cc LIBS rlbridge_agents rlbridge_core LABELS unit)
+rlbridge_add_test(agents_actor_critic_test SOURCES actor_critic_test.cc
+  LIBS rlbridge_agents rlbridge_environments rlbridge_core LABELS unit)
+# serve-agent with tabular agents on int32-wide and multi-dimensional task specs, in process.
+rlbridge_add_test(agents_serve_test SOURCES serve_agent_test.cc
+  LIBS rlbridge_proxies rlbridge_agents rlbridge_environments LABELS unit)

@@ -41,8 +41,10 @@ std::string ErrorOf(const std::function<void()>& action) {
 
 TEST(RegistryTest, ListsAgentsByProblemType) {
   const Registry& registry = Registry::Instance();
-  EXPECT_EQ(Names(registry.Agents(ProblemTypeOf<int, int>())), (std::vector<std::string>{"q-learning", "random", "sarsa"}));
-  EXPECT_EQ(Names(registry.Agents(ProblemTypeOf<double, double>())), (std::vector<std::string>{"random"}));
+  EXPECT_EQ(Names(registry.Agents(ProblemTypeOf<int, int>())), (std::vector<std::string>{"actor-critic", "q-learning", "random", "sarsa"}));
+  EXPECT_EQ(Names(registry.Agents(ProblemTypeOf<double, int>())), (std::vector<std::string>{"actor-critic", "random"}));
+  EXPECT_EQ(Names(registry.Agents(ProblemTypeOf<double, double>())), (std::vector<std::string>{"actor-critic", "random"}));
+  EXPECT_EQ(registry.Find(ComponentKind::kAgent, "actor-critic").size(), 3u);
   EXPECT_EQ(registry.Find(ComponentKind::kAgent, "random").size(), 3u);
 }
 
@@ -62,7 +64,7 @@ TEST(RegistryTest, BuildsByNameAndProblemType) {
 
 TEST(RegistryTest, UnknownNameSuggestsAndListsTheValidOnes) {
   EXPECT_EQ(ErrorOf([] { Registry::Instance().MakeAgent<int, int>("q-lerning"); }),
-            "no agent 'q-lerning' for (int state, int action); did you mean 'q-learning'? (q-learning, random, sarsa)");
+            "no agent 'q-lerning' for (int state, int action); did you mean 'q-learning'? (actor-critic, q-learning, random, sarsa)");
 }
 
 TEST(RegistryTest, ListsParametersFromADefaultInstance) {
@@ -85,7 +87,7 @@ TEST(RegistryTest, FreshCopyKeepsParameterValues) {
 TEST(MakeExperimentTest, IncompatiblePairNamesBothProblemTypesAndTheAgentsThatFit) {
   EXPECT_EQ(ErrorOf([] { MakeExperiment("q-learning", "test-plane"); }),
             "agent 'q-learning' is for (int state, int action) problems but environment 'test-plane' is "
-            "(double state, double action); agents that fit test-plane: random");
+            "(double state, double action); agents that fit test-plane: actor-critic, random");
 }
 
 TEST(MakeExperimentTest, CompatiblePairBuildsTheMatchingInstantiation) {
@@ -94,7 +96,7 @@ TEST(MakeExperimentTest, CompatiblePairBuildsTheMatchingInstantiation) {
 }
 
 TEST(MakeExperimentTest, UnknownAgentListsEachNameOnce) {
-  EXPECT_EQ(ErrorOf([] { MakeExperiment("nonexistent", "grid"); }), "no agent 'nonexistent' (q-learning, random, sarsa)");
+  EXPECT_EQ(ErrorOf([] { MakeExperiment("nonexistent", "grid"); }), "no agent 'nonexistent' (actor-critic, q-learning, random, sarsa)");
 }
 
 TEST(MakeExperimentTest, UnknownEnvironmentSuggestsTheClosest) {

@@ -1,0 +1,51 @@
+// A tabular agent served over RL-Glue with a task spec whose int ranges reach the int32 limits:
+// the table size is counted in 64 bits, so a full range is refused by size at agent_init (it used
+// to overflow to a wrong size and then reject −2147483648 as "outside [−2147483648, 2147483647]").
+#include "proxies/serve_agent.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <climits>
+
+namespace rlbridge::proxies {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string Spec(const std::string& observations) {
+  return "VERSION RL-Glue-3.0 PROBLEMTYPE episodic DISCOUNTFACTOR 0.9 OBSERVATIONS INTS " + observations +
+         " ACTIONS INTS (0 1) REWARDS (-1 0) EXTRA";
+}
+
+TEST(ServeTabularAgentTest, FullInt32StateRangeIsRefusedByTableSizeAtAgentInit) {
+  AgentServer server({.name = "q-learning"});
+  try {
+    server.AgentInit(Spec("(-2147483648 2147483647)"));
+    FAIL() << "agent_init accepted a 2^32-state table";
+  } catch (const std::exception& error) {
+    EXPECT_THAT(error.what(), HasSubstr("4294967296 values"));
+    EXPECT_THAT(error.what(), HasSubstr("exceeds the limit of 67108864 cells (2^26)"));
+  }
+}
+
+TEST(ServeTabularAgentTest, StateAtTheInt32MinimumIsInsideARangeStartingThere) {
+  AgentServer server({.name = "q-learning"});
+  server.AgentInit(Spec("(-2147483648 -2147483639)"));
+  const wire::AbstractType first{{INT_MIN}, {}, {}};
+  const wire::AbstractTypeView action = server.AgentStart(first);
+  ASSERT_EQ(action.ints.size(), 1u);
+  EXPECT_THAT(action.ints[0], ::testing::AnyOf(0, 1));
+  const wire::AbstractType last{{INT_MIN + 9}, {}, {}};
+  EXPECT_EQ(server.AgentStep(-1, last).ints.size(), 1u);
+}
+
+TEST(ServeTabularAgentTest, TwoDimensionalIntStatesAreServed) {
+  AgentServer server({.name = "sarsa"});
+  server.AgentInit(Spec("(0 4) (-3 3)"));
+  const wire::AbstractType state{{4, -3}, {}, {}};
+  EXPECT_EQ(server.AgentStart(state).ints.size(), 1u);
+}
+
+}  // namespace
+}  // namespace rlbridge::proxies
