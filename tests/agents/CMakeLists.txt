@@ -6,3 +6,6 @@ rlbridge_add_test(agents_actor_critic_test SOURCES actor_critic_test.cc
 # serve-agent with tabular agents on int32-wide and multi-dimensional task specs, in process.
 rlbridge_add_test(agents_serve_test SOURCES serve_agent_test.cc
   LIBS rlbridge_proxies rlbridge_agents rlbridge_environments LABELS unit)
+# The actor-critics against dotRL's traces on cart-pole swing-up and robot weightlifting.
+rlbridge_add_test(agents_golden_test SOURCES golden_test.cc
+  LIBS rlbridge_agents rlbridge_environments rlbridge_core LABELS unit)
