@@ -9,3 +9,6 @@ rlbridge_add_test(agents_serve_test SOURCES serve_agent_test.cc
 # The actor-critics against dotRL's traces on cart-pole swing-up and robot weightlifting.
 rlbridge_add_test(agents_golden_test SOURCES golden_test.cc
   LIBS rlbridge_agents rlbridge_environments rlbridge_core LABELS unit)
+# Own binary: it replaces operator new and malloc to count the actor-critics' allocations per step.
+rlbridge_add_test(agents_allocation_test SOURCES allocation_test.cc
+  LIBS rlbridge_agents rlbridge_environments rlbridge_core LABELS unit)
