@@ -10,3 +10,7 @@ target_link_libraries(wire_bench PRIVATE rlbridge_codec benchmark::benchmark)
 # ns per PerformAction of each environment with random actions (environments_bench.cc has its own BENCHMARK_MAIN).
 add_executable(environments_bench environments_bench.cc)
 target_link_libraries(environments_bench PRIVATE rlbridge_environments rlbridge_core benchmark::benchmark)
+
+# µs per step (GetActionWhenLearning + Learn) of each actor-critic with its default networks.
+add_executable(agents_bench agents_bench.cc)
+target_link_libraries(agents_bench PRIVATE rlbridge_agents rlbridge_environments rlbridge_core benchmark::benchmark)
