@@ -82,7 +82,11 @@ void NeuralActorCritic::Learn(const Sample<double, int>& sample) {
   critic_.AddToWeights(critic_trace_.Values(), v_step_size_ * td);
 
   // ∇ ln π(a|s): g_i = −p_i/radius, plus 1/radius for the action taken (dotRL's rounding).
-  const int a = sample.action.SingleValue() - action_min_;
+  const std::int64_t a = static_cast<std::int64_t>(sample.action.SingleValue()) - action_min_;
+  if (a < 0 || a >= probabilities_.size())
+    throw std::runtime_error("actor-critic: learning from action " + std::to_string(sample.action.SingleValue()) +
+                             ", outside the described range [" + std::to_string(action_min_) + ", " +
+                             std::to_string(action_min_ + probabilities_.size() - 1) + "]");
   for (Eigen::Index i = 0; i < probabilities_.size(); ++i)
     actor_output_gradient_[i] = -probabilities_[i] / total_ / radius;
   actor_output_gradient_[a] += 1.0 / radius;

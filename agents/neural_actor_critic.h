@@ -65,7 +65,8 @@ class NeuralActorCritic final : public Agent<double, int> {
   Parameter<double> max_theta_{this, "max_theta", 1, {0, {}}, "actor outputs beyond +-max_theta are pushed back"};
   Parameter<double> over_max_theta_penalty_{this, "over_max_theta_penalty", 0.03, {0, {}},
                                             "gradient step pushing an actor output back inside +-max_theta"};
-  Parameter<double> radius_{this, "radius", 1, {0, 100}, "softmax temperature of the actor's outputs"};
+  // dotRL allowed 0, which divides by zero; the least radius is 0.001.
+  Parameter<double> radius_{this, "radius", 1, {0.001, 100}, "softmax temperature of the actor's outputs"};
   Choice<PenaltyGradient> penalty_gradient_{
       this,
       "penalty_gradient",

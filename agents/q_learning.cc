@@ -7,6 +7,7 @@ namespace rlbridge {
 QLearning::QLearning() { MutableReported().Publish("td", "TD error of the last update", &td_); }
 
 void QLearning::ExperimentStarted(const EnvironmentDescription<int, int>& description) {
+  RequireTabularDimensions(description.state, description.action, "q-learning");
   actions_ = DiscreteActions::Describe(description.action, "q-learning");
   states_.Describe(description.state, actions_.count, "q-learning");
   discount_ = description.discount;

@@ -7,6 +7,7 @@ namespace rlbridge {
 Sarsa::Sarsa() { MutableReported().Publish("td", "TD error of the last update", &td_); }
 
 void Sarsa::ExperimentStarted(const EnvironmentDescription<int, int>& description) {
+  RequireTabularDimensions(description.state, description.action, "sarsa");
   actions_ = DiscreteActions::Describe(description.action, "sarsa");
   states_.Describe(description.state, actions_.count, "sarsa");
   discount_ = description.discount;

@@ -10,6 +10,7 @@ namespace rlbridge {
 TabularActorCritic::TabularActorCritic() { MutableReported().Publish("td", "TD error of the last update", &td_); }
 
 void TabularActorCritic::ExperimentStarted(const EnvironmentDescription<int, int>& description) {
+  RequireTabularDimensions(description.state, description.action, "actor-critic");
   actions_ = DiscreteActions::Describe(description.action, "actor-critic");
   // V and μ: 1 + action-count cells per state.
   states_.Describe(description.state, actions_.count + 1, "actor-critic");

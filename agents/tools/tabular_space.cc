@@ -4,6 +4,14 @@
 
 namespace rlbridge {
 
+void RequireTabularDimensions(const SpaceDescription<int>& state, const SpaceDescription<int>& action,
+                              const std::string& who) {
+  if (state.Dimensionality() == 0 || action.Dimensionality() != 1)
+    throw std::runtime_error(who + " needs at least one state and one action dimension (exactly one action dimension); "
+                                   "the environment has " + std::to_string(state.Dimensionality()) + " and " +
+                             std::to_string(action.Dimensionality()));
+}
+
 std::int64_t ValueCount(const SpaceDescription<int>& space, std::size_t dimension, const std::string& who) {
   const std::int64_t min = space.Min(dimension, who), max = space.Max(dimension, who);
   if (max < min)

@@ -20,6 +20,11 @@ namespace rlbridge {
 // 2^26 cells: 512 MiB of doubles, the most a tabular agent will allocate.
 inline constexpr std::int64_t kMaxTableCells = std::int64_t{1} << 26;
 
+// Throws std::runtime_error naming `who` unless there is at least one state dimension and exactly
+// one action dimension (the tabular agents pick one action index).
+void RequireTabularDimensions(const SpaceDescription<int>& state, const SpaceDescription<int>& action,
+                              const std::string& who);
+
 // max − min + 1 of a described int dimension, in 64 bits; throws std::runtime_error naming `who`
 // when a bound is missing or max < min.
 std::int64_t ValueCount(const SpaceDescription<int>& space, std::size_t dimension, const std::string& who);

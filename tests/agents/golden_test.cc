@@ -8,8 +8,8 @@
 // may differ from glibc's in the last bit (§7.4: sin(π) differs in the 5th digit of its 1e-16
 // value), and Eigen's matrix-vector products sum a neuron's inputs in another order than dotRL's
 // loop (~1e-16 relative per sum). Measured on this platform: the cart-pole returns agree to the
-// last bit, the weights after 3 episodes to 2e-11, the weightlifting returns to 2e-15; the test
-// prints the largest difference. Any change to the update rule moves the numbers by far more than
+// last bit, the weights after 3 episodes to 2e-11 (the outputs they give, 6e-10: 1e-8 there), the
+// weightlifting returns to 2e-15; the test prints the largest difference. Any change to the update rule moves the numbers by far more than
 // 1e-9: the other penalty gradient (§8 #28) moves the third cart-pole return in the 4th digit.
 #include <gtest/gtest.h>
 
@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -80,10 +81,11 @@ double worst_relative_error = 0;
 // |actual − expected| ≤ 1e-9 · scale, the scale being max(1, |expected|) unless given: a sum of
 // weights of both signs (the actor's Σw = −0.26 over weights up to 16) is compared relative to
 // Σ|w|, since each weight carries its own rounding.
-void ExpectRelativelyNear(double actual, double expected, const std::string& what, double scale = 0) {
+void ExpectRelativelyNear(double actual, double expected, const std::string& what, double scale = 0,
+                          double tolerance = kRelativeTolerance) {
   const double error = std::abs(actual - expected) / std::max({1.0, std::abs(expected), scale});
   worst_relative_error = std::max(worst_relative_error, error);
-  EXPECT_LE(error, kRelativeTolerance) << what << ": " << actual << " vs dotRL's " << expected;
+  EXPECT_LE(error, tolerance) << what << ": " << actual << " vs dotRL's " << expected;
 }
 
 // After ExperimentStarted: the harness's deterministic weights, and a fresh scripted stream for the
@@ -128,6 +130,7 @@ const std::vector<std::pair<std::string, std::string>> kCartPole = {{"environmen
 
 TEST(ActorCriticGoldenTest, DiscreteActionsOnCartPoleSwingUpReproduceThreeEpisodes) {
   auto golden = GoldenSection("== ActorCritic (cont. state, discrete action; defaults) on CartPoleSwingUp", 4);
+  ASSERT_TRUE(!golden || golden->size() == 5u);
   if (!golden) GTEST_SKIP() << "golden trace not found under " << RLBRIDGE_SHARED_DIR << "/golden; skipping";
   const auto expected = EpisodesIn((*golden)[1]);
   ASSERT_EQ(expected.size(), 3u);
@@ -149,6 +152,27 @@ TEST(ActorCriticGoldenTest, DiscreteActionsOnCartPoleSwingUpReproduceThreeEpisod
   ExpectRelativelyNear(actor.sum_of_squares, NumberAfter((*golden)[2], "sumsq"), "actor weight sum of squares");
   ExpectRelativelyNear(critic.sum, NumberAfter((*golden)[3], "sum"), "critic weight sum", critic.sum_of_magnitudes);
   ExpectRelativelyNear(critic.sum_of_squares, NumberAfter((*golden)[3], "sumsq"), "critic weight sum of squares");
+  // V and θ of the start state s0 = (0, 0, sin π, cos π, 0) with those weights.
+  MultilayerPerceptron critic_then = setup.agent->Critic(), actor_then = setup.agent->Actor();
+  critic_then.SetWeights(setup.critic_weights);
+  actor_then.SetWeights(setup.actor_weights);
+  const double s0[] = {0, 0, std::sin(3.141592653589793), std::cos(3.141592653589793), 0};
+  ExpectRelativelyNear(critic_then.Forward(s0)[0], NumberAfter((*golden)[4], "V\\(s_start\\)"), "V(s_start)");
+  std::smatch theta;
+  ASSERT_TRUE(std::regex_search((*golden)[4], theta, std::regex(R"(actor\(s_start\)=\[([^\]]*)\])")));
+  std::stringstream values(theta[1].str());
+  std::string value;
+  // θ_i sums its hidden inputs (|atan| < π/2) times weights up to ~10 that mostly cancel, so like a
+  // weight sum it is compared relative to its terms' magnitude bound π/2·Σ_j|w_ij| + |b_i|. After
+  // 225 learning steps with TD errors in the hundreds the rounding differences reach 6e-10 of that
+  // scale on this platform, too close to 1e-9 to leave room for another libm: 1e-8 here.
+  const Eigen::Index hidden = 20, first_output_weight = hidden * (5 + 1);
+  for (int i = 0; std::getline(values, value, ','); ++i) {
+    const auto row = setup.actor_weights.segment(first_output_weight + i * (hidden + 1), hidden + 1);
+    const double scale = 3.141592653589793 / 2 * row.head(hidden).cwiseAbs().sum() + std::abs(row[hidden]);
+    ExpectRelativelyNear(actor_then.Forward(s0)[i], std::stod(value), "theta_" + std::to_string(i) + "(s_start)", scale,
+                         1e-8);
+  }
   std::cout << "largest relative difference from dotRL so far: " << worst_relative_error << "\n";
 }
 
