@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <climits>
+#include <cmath>
 
 namespace rlbridge::proxies {
 namespace {
@@ -45,6 +46,33 @@ TEST(ServeTabularAgentTest, TwoDimensionalIntStatesAreServed) {
   server.AgentInit(Spec("(0 4) (-3 3)"));
   const wire::AbstractType state{{4, -3}, {}, {}};
   EXPECT_EQ(server.AgentStart(state).ints.size(), 1u);
+}
+
+// A task spec carries bounds only, no averages: the neural actor-critics normalise by the bounds
+// (§8 #27) instead of refusing, so they can be served.
+TEST(ServeActorCriticTest, NeuralActorCriticRunsOnAContinuousStateTaskSpec) {
+  AgentServer server({.name = "actor-critic"});
+  server.AgentInit(
+      "VERSION RL-Glue-3.0 PROBLEMTYPE episodic DISCOUNTFACTOR 1 OBSERVATIONS DOUBLES (2 -1 1) ACTIONS INTS (0 3) "
+      "REWARDS (-1 0) EXTRA");
+  EXPECT_EQ(server.problem_type(), (ProblemTypeOf<double, int>()));
+  const wire::AbstractType state{{}, {0.5, -0.25}, {}};
+  EXPECT_THAT(server.AgentStart(state).ints[0], ::testing::AllOf(::testing::Ge(0), ::testing::Le(3)));
+  for (int t = 0; t < 20; ++t)
+    EXPECT_THAT(server.AgentStep(-1, state).ints[0], ::testing::AllOf(::testing::Ge(0), ::testing::Le(3)));
+  server.AgentEnd(0);
+}
+
+TEST(ServeActorCriticTest, GaussianActorCriticRunsOnAContinuousTaskSpec) {
+  AgentServer server({.name = "actor-critic"});
+  server.AgentInit(
+      "VERSION RL-Glue-3.0 PROBLEMTYPE episodic DISCOUNTFACTOR 1 OBSERVATIONS DOUBLES (2 -1 1) ACTIONS DOUBLES "
+      "(-2 2) REWARDS (-1 1) EXTRA");
+  EXPECT_EQ(server.problem_type(), (ProblemTypeOf<double, double>()));
+  const wire::AbstractType state{{}, {0.5, -0.25}, {}};
+  EXPECT_EQ(server.AgentStart(state).doubles.size(), 1u);
+  for (int t = 0; t < 20; ++t) EXPECT_TRUE(std::isfinite(server.AgentStep(0.5, state).doubles[0]));
+  server.AgentEnd(1);
 }
 
 }  // namespace
