@@ -48,7 +48,7 @@ class GaussianActorCritic final : public Agent<double, double> {
   Parameter<double> critic_step_size_{this, "critic_step_size", 0.003, {1e-8, 1}, "critic step size"};
   Parameter<double> reward_scalator_{this, "reward_scalator", 1, {0.1, 100}, "reward scale"};
   Parameter<double> discount_{this, "discount", 0.95, {0.25, 1},
-                              "discount factor of the agent's own (dotRL ignores the environment's, COMPONENTS.md §8 #26)"};
+                              "the agent's own discount factor; the environment's is ignored, as in dotRL (COMPONENTS.md §8 #26)"};
   Parameter<double> lambda_{this, "lambda", 0.5, {0.1, 10}, "eligibility-trace decay (dotRL's range)"};
   Parameter<double> action_radius_{this, "action_radius", 30, {1e-7, 1e5},
                                    "policy units from the middle of the action range to its bound"};

@@ -60,7 +60,7 @@ class NeuralActorCritic final : public Agent<double, int> {
   Parameter<double> v_step_size_{this, "v_step_size", 0.1, {0, 1}, "critic step size"};
   Parameter<double> r_scalator_{this, "r_scalator", 1, {0, 2}, "reward scale"};
   Parameter<double> discount_{this, "discount", 0.95, {0, 1},
-                              "discount factor of the agent's own (dotRL ignores the environment's, COMPONENTS.md §8 #26)"};
+                              "the agent's own discount factor; the environment's is ignored, as in dotRL (COMPONENTS.md §8 #26)"};
   Parameter<double> lambda_{this, "lambda", 0.5, {0, 1}, "eligibility-trace decay"};
   Parameter<double> max_theta_{this, "max_theta", 1, {0, {}}, "actor outputs beyond +-max_theta are pushed back"};
   Parameter<double> over_max_theta_penalty_{this, "over_max_theta_penalty", 0.03, {0, {}},

@@ -52,7 +52,7 @@ class TabularActorCritic final : public Agent<int, int> {
   double ExpPreferences(std::int64_t s);
 
   Parameter<double> discount_{this, "discount", 0.95, {0, 1},
-                              "discount factor of the agent's own (dotRL ignores the environment's, COMPONENTS.md §8 #25)"};
+                              "the agent's own discount factor; the environment's is ignored, as in dotRL (COMPONENTS.md §8 #25)"};
   Parameter<double> beta_v_{this, "beta_v", 0.5, {0, 5}, "critic step size"};
   Parameter<double> beta_mu_{this, "beta_mu", 0.5, {0, 5}, "actor (preference) step size"};
   Parameter<double> max_mu_{this, "max_mu", 3, {0, 50}, "preferences are clipped to [-max_mu, max_mu]"};
