@@ -14,3 +14,7 @@ target_link_libraries(environments_bench PRIVATE rlbridge_environments rlbridge_
 add_executable(environments_b_bench environments_b_bench.cc)
 target_link_libraries(environments_b_bench PRIVATE rlbridge_environments rlbridge_core
                       benchmark::benchmark benchmark::benchmark_main)
+
+# µs per step (GetActionWhenLearning + Learn) of each actor-critic with its default networks.
+add_executable(agents_bench agents_bench.cc)
+target_link_libraries(agents_bench PRIVATE rlbridge_agents rlbridge_environments rlbridge_core benchmark::benchmark)
