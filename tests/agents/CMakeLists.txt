@@ -12,6 +12,3 @@ rlbridge_add_test(agents_golden_test SOURCES golden_test.cc
 # Own binary: it replaces operator new and malloc to count the actor-critics' allocations per step.
 rlbridge_add_test(agents_allocation_test SOURCES allocation_test.cc
   LIBS rlbridge_agents rlbridge_environments rlbridge_core LABELS unit)
-# Learning, not just running: the tabular actor-critic against a random agent on the grid, 5 seeds.
-rlbridge_add_test(agents_learning_test SOURCES learning_test.cc
-  LIBS rlbridge_runs rlbridge_agents rlbridge_environments rlbridge_core LABELS unit)

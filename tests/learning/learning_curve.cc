@@ -1,13 +1,12 @@
 #include "tests/learning/learning_curve.h"
 
-#include <cmath>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
 
 #include "core/experiment_observer.h"
 #include "core/experiment_runner.h"
-#include "core/runs/student_t.h"
+#include "core/runs/aggregate.h"
 
 namespace rlbridge::testing {
 namespace {
@@ -29,13 +28,9 @@ class ReturnRecorder final : public ExperimentObserver {
 }  // namespace
 
 Interval MeanWithConfidence95(const std::vector<double>& values) {
-  const double n = static_cast<double>(values.size());
   if (values.size() < 2) throw std::invalid_argument("a confidence interval needs at least two runs");
-  const double mean = std::accumulate(values.begin(), values.end(), 0.0) / n;
-  double squares = 0;
-  for (double v : values) squares += (v - mean) * (v - mean);
-  const double std_dev = std::sqrt(squares / (n - 1));
-  return {mean, StudentTQuantile(0.975, n - 1) * std_dev / std::sqrt(n)};
+  const Summary summary = Summarize(values);
+  return {*summary.mean, *summary.confidence_half_width};
 }
 
 LearningOutcome RunLearning(const LearningSetting& setting) {

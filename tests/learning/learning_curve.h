@@ -1,6 +1,7 @@
 // "Learning, not just running": runs an agent for several seeds and compares the mean return of
 // its last episodes with a baseline's (a random agent on the same environment), by the 95 %
-// confidence intervals of the per-run means (Student's t over the runs, core/runs/student_t.h).
+// confidence intervals of the per-run means (Student's t over the runs, core/runs/aggregate.h, the
+// figures `rlbridge run --runs` writes).
 #pragma once
 
 #include <cstdint>

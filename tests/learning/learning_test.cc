@@ -45,5 +45,10 @@ TEST(Learning, QLearningSolvesTheCichoszGrid) {
                             .last_episodes = 20});
 }
 
+// Episodes are cut at 500 steps, dotRL's default; the grid's random start (simple map).
+TEST(Learning, TabularActorCriticSolvesTheGrid) {
+  ExpectLearnsBeyondRandom({.agent = "actor-critic", .environment = "grid", .runs = 5, .episodes = 400, .last_episodes = 50});
+}
+
 }  // namespace
 }  // namespace rlbridge::testing
