@@ -78,6 +78,8 @@ class Connection : public std::enable_shared_from_this<Connection> {
   // The next complete frame (its payload valid until the next NextFrame call), recorded.
   std::optional<wire::Frame> NextFrame();
   bool decode_failed() const { return decoder_.failed(); }
+  // Bytes received and not yet taken as frames.
+  std::size_t buffered_bytes() const { return decoder_.buffered(); }
   const wire::Error& decode_error() const { return decoder_.error(); }
   const wire::Limits& limits() const { return decoder_.limits(); }
 

@@ -15,6 +15,11 @@ using wire::Role;
 
 constexpr std::array<Role, 3> kRoles = {Role::kExperiment, Role::kAgent, Role::kEnvironment};
 
+// What a forming session's experiment may send beyond its first request (held until the session
+// starts) before that counts as a fault. Reference experiments send one request and wait for its
+// reply, so this only bounds the memory a flooding client can make us hold.
+constexpr std::size_t kFormingBacklogBytes = 64 * 1024;
+
 std::string MakeLabel(std::uint64_t id, const std::optional<std::string>& name) {
   std::string label = "session " + std::to_string(id);
   if (name) label.append(" '").append(PrintableName(*name)).append("'");
@@ -240,6 +245,20 @@ void Session::PumpExperiment() {
   }
   pumping_ = false;
   if (state_ == State::kEnded) return;
+  if (request_waiting_ && state_ == State::kForming) {
+    // Keep reading while the session forms: pausing here would leave the close of an experiment
+    // that gave up (Ctrl-C, a dead script) unseen, and the next agent and environment would join
+    // a session whose experiment is gone.
+    if (experiment->buffered_bytes() > kFormingBacklogBytes) {
+      PeerFault(Role::kExperiment,
+                "sent more than " + std::to_string(kFormingBacklogBytes / 1024) +
+                    " KiB of further requests before its session started (RL-Glue experiments wait for each reply)",
+                PeerState::kConnected);
+      return;
+    }
+    experiment->ResumeReading();
+    return;
+  }
   if (request_waiting_) {
     experiment->PauseReading();
     return;

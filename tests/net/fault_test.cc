@@ -12,6 +12,7 @@
 #include "tests/net/support/client_session.h"
 #include "tests/net/support/core_process.h"
 #include "tests/net/support/scripted_peer.h"
+#include "tests/net/support/trace_replay.h"
 
 namespace rlbridge::testing {
 namespace {
@@ -223,6 +224,38 @@ TEST_F(CoreFault, SilentAndUnknownTypeConnectionsJoinNoSession) {
   ExpectCleanTerm(agent, "agent");
   ExpectCleanTerm(environment, "environment");
   EXPECT_TRUE(unknown.WaitForClose()) << "a connection of type 7 was left open";
+  ExpectCoreAndHealthySessionUnaffected();
+}
+
+// The same scenario played as its programs ran, whatever our core answers: the agent gives up
+// (FIN) before the others come, the experiment sends RL_init right after its handshake, then
+// experiment and environment go away. Their places must be free at once, so the next anonymous
+// triple forms its own session instead of joining the dead experiment's.
+TEST_F(CoreFault, SilentConnectScenarioLeavesNoPlaceTakenForTheNextAnonymousTriple) {
+  const TracesLocation traces = Traces();
+  if (!traces.present) GTEST_SKIP() << "reference traces not found at " << traces.path;
+  const wire::Transcript scenario = LoadSessionTranscript(traces.path, "err-silent-connect-and-unknown-conn-type");
+  ASSERT_TRUE(scenario.ok()) << scenario.error;
+  auto played = PlayClientSide(port(), scenario);
+  SessionPlan next = HealthyPlan("");
+  next.pause_at_step = 0;
+  SessionResults after;
+  ASSERT_NO_THROW(after = RunSession(port(), next));
+  EXPECT_EQ(after, solo_) << "the triple after the scenario: " << Describe(after);
+  ExpectCoreAndHealthySessionUnaffected();
+}
+
+// An experiment stopped (Ctrl-C, kill) after its RL_init, before any agent or environment came.
+TEST_F(CoreFault, ExperimentKilledAfterItsInitFreesItsPlaceForTheNextAnonymousTriple) {
+  ChildProcess experiment({TestPeerBinary(), "experiment-init", std::to_string(port()), ""});
+  ASSERT_TRUE(experiment.WaitForLineStartingWith("sent RL_init", kEventDeadline)) << "the experiment sent nothing";
+  experiment.Signal(SIGKILL);
+  ASSERT_TRUE(experiment.WaitForExit(kEventDeadline));
+  SessionPlan next = HealthyPlan("");
+  next.pause_at_step = 0;
+  SessionResults after;
+  ASSERT_NO_THROW(after = RunSession(port(), next));
+  EXPECT_EQ(after, solo_) << "the triple after the killed experiment: " << Describe(after);
   ExpectCoreAndHealthySessionUnaffected();
 }
 

@@ -330,6 +330,19 @@ TEST_F(ServerSessionTest, PeerLeavingAFormingSessionFreesItsPlace) {
   trio.Init();
 }
 
+// Its RL_init is read and held while the session forms; its close must still be seen.
+TEST_F(ServerSessionTest, ExperimentLeavingAfterItsFirstRequestFreesItsPlace) {
+  ServerThread server;
+  {
+    Peer early_experiment(server.port(), Role::kExperiment);
+    ASSERT_TRUE(early_experiment.Send(wire::RLInit{}));
+    ASSERT_TRUE(log.WaitFor(early_experiment.address() + " joined"));
+  }
+  ASSERT_TRUE(log.WaitFor("closed its connection before the session started"));
+  Trio trio(server.port());
+  trio.Init();
+}
+
 TEST_F(ServerSessionTest, StopEndsEverySessionLikeANormalEnd) {
   auto server = std::make_unique<ServerThread>();
   Trio trio(server->port());

@@ -135,4 +135,27 @@ wire::Transcript LoadSessionTranscript(const std::string& traces_dir, const std:
 
 ReplayResult ReplaySession(std::uint16_t port, const wire::Transcript& session) { return Replayer(port).Run(session); }
 
+std::vector<std::unique_ptr<RawConnection>> PlayClientSide(std::uint16_t port, const wire::Transcript& session) {
+  std::map<int, std::unique_ptr<RawConnection>> connections;
+  for (const wire::TranscriptRecord& record : session.records) {
+    if (record.direction != wire::Direction::kClientToCore) continue;
+    auto& connection = connections[record.conn];
+    if (record.is_event && record.event == "SYN") {
+      connection = std::make_unique<RawConnection>(port);
+      continue;
+    }
+    if (!connection) continue;
+    if (!record.is_event) {
+      connection->Send(record.FrameBytes());  // a core that already closed it makes this fail: fine
+    } else if (record.event == "FIN") {
+      connection->ShutdownWrite();
+    } else if (record.event == "RST") {
+      connection->Close();
+    }
+  }
+  std::vector<std::unique_ptr<RawConnection>> open;
+  for (auto& [number, connection] : connections) open.push_back(std::move(connection));
+  return open;
+}
+
 }  // namespace rlbridge::testing

@@ -4,11 +4,13 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "codec/wire/transcript.h"
+#include "tests/net/support/raw_connection.h"
 
 namespace rlbridge::testing {
 
@@ -46,5 +48,12 @@ struct ReplayResult {
 // Client frames recorded after the core closed that connection (the C codec's late answer to
 // kRLTerm) are sent too, but a failed send there is expected and ignored.
 ReplayResult ReplaySession(std::uint16_t port, const wire::Transcript& session);
+
+// Plays only the clients' side of `session`, as the recorded programs did whatever the core
+// answered: connect at each client SYN, send each client frame, half-close at each client FIN,
+// close at each client RST; nothing the core sends is read or compared. For scenarios where our
+// core rightly answers differently from the reference (err-silent-connect-and-unknown-conn-type).
+// The connections are returned still open on our side (half-closed where the client sent FIN).
+std::vector<std::unique_ptr<RawConnection>> PlayClientSide(std::uint16_t port, const wire::Transcript& session);
 
 }  // namespace rlbridge::testing
