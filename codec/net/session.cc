@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <type_traits>
 
-#include "codec/net/latency_summary.h"
 #include "codec/wire/parse.h"
 
 namespace rlbridge::net {
@@ -304,8 +303,7 @@ void Session::SampleStepLatency() {
   const auto steps = relay_.totals().env_steps;
   if (steps == steps_sampled_) return;
   steps_sampled_ = steps;
-  step_latencies_us_.push_back(
-      std::chrono::duration<float, std::micro>(Clock::now() - step_started_at_).count());
+  step_latencies_.Add(std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - step_started_at_));
 }
 
 // ---- connection events
@@ -444,7 +442,7 @@ void Session::End(const std::string& reason, std::optional<Role> faulty, PeerSta
 void Session::LogSummary(const std::string& how) const {
   const auto& totals = relay_.totals();
   const double seconds = started_at_ ? std::chrono::duration<double>(Clock::now() - *started_at_).count() : 0.0;
-  const auto latency = SummarizeLatencies(step_latencies_us_);
+  const auto latency = step_latencies_.Summary();
   char timing[160];
   if (latency.count > 0) {
     std::snprintf(timing, sizeof timing, "step latency mean %.1f us, p99 %.1f us", latency.mean_us, latency.p99_us);

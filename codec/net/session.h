@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "codec/net/connection.h"
+#include "codec/net/latency_summary.h"
 #include "codec/net/server_options.h"
 #include "codec/net/session_grouping.h"
 #include "codec/net/transcript.h"
@@ -117,7 +118,7 @@ class Session final : public ConnectionListener, public std::enable_shared_from_
   std::optional<Clock::time_point> started_at_;
   Clock::time_point step_started_at_;
   std::uint64_t steps_sampled_ = 0;
-  std::vector<float> step_latencies_us_;
+  LatencyHistogram step_latencies_;  // fixed memory: a 10^9-step session costs what a short one does
 };
 
 }  // namespace rlbridge::net

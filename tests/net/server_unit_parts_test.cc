@@ -2,6 +2,11 @@
 // transcript text.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <numeric>
 #include <vector>
 
 #include "codec/net/frame_text.h"
@@ -101,6 +106,72 @@ TEST(SummarizeLatencies, OneSampleIsItsOwnP99AndNoSamplesGiveZeros) {
   const std::vector<float> one = {7.0f};
   EXPECT_FLOAT_EQ(static_cast<float>(SummarizeLatencies(one).p99_us), 7.0f);
   EXPECT_EQ(SummarizeLatencies({}).count, 0u);
+}
+
+// Deterministic, heavy-tailed step latencies in ns: 5 us to about 5 ms, a few far out.
+std::vector<std::uint64_t> KnownLatencies() {
+  std::vector<std::uint64_t> samples;
+  std::uint64_t state = 12345;
+  for (int i = 0; i < 100'000; ++i) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    const double u = static_cast<double>(state >> 11) / 9007199254740992.0;  // [0, 1)
+    samples.push_back(5'000 + static_cast<std::uint64_t>(20'000.0 * std::pow(u, 8.0) * (i % 997 == 0 ? 250.0 : 1.0)));
+  }
+  return samples;
+}
+
+LatencySummary ExactSummary(std::vector<std::uint64_t> samples_ns) {
+  std::sort(samples_ns.begin(), samples_ns.end());
+  const auto rank = static_cast<std::size_t>(std::ceil(0.99 * static_cast<double>(samples_ns.size())));
+  const long double sum = std::accumulate(samples_ns.begin(), samples_ns.end(), 0.0L);
+  return {.count = samples_ns.size(),
+          .mean_us = static_cast<double>(sum / samples_ns.size()) / 1000.0,
+          .p99_us = static_cast<double>(samples_ns[rank - 1]) / 1000.0};
+}
+
+TEST(LatencyHistogram, P99IsNeverBelowTheExactValueAndAtMostOneSixteenthAbove) {
+  const auto samples = KnownLatencies();
+  LatencyHistogram histogram;
+  for (std::uint64_t ns : samples) histogram.Add(std::chrono::nanoseconds(ns));
+  const LatencySummary exact = ExactSummary(samples);
+  const LatencySummary got = histogram.Summary();
+  EXPECT_EQ(got.count, exact.count);
+  EXPECT_NEAR(got.mean_us, exact.mean_us, 1e-9 * exact.mean_us);
+  EXPECT_GE(got.p99_us, exact.p99_us);
+  EXPECT_LT(got.p99_us, exact.p99_us * (1.0 + 1.0 / 16.0));
+}
+
+TEST(LatencyHistogram, DurationsBelowSixteenNanosecondsAreExact) {
+  LatencyHistogram histogram;
+  for (int ns = 1; ns <= 15; ++ns) histogram.Add(std::chrono::nanoseconds(ns));
+  EXPECT_DOUBLE_EQ(histogram.Summary().p99_us, 0.015);
+  EXPECT_DOUBLE_EQ(histogram.Summary().mean_us, 0.008);
+}
+
+TEST(LatencyHistogram, OneSampleIsItsOwnP99AndNoSamplesGiveZeros) {
+  LatencyHistogram histogram;
+  EXPECT_EQ(histogram.Summary().count, 0u);
+  EXPECT_EQ(histogram.Summary().p99_us, 0.0);
+  histogram.Add(std::chrono::nanoseconds(123'457));
+  EXPECT_DOUBLE_EQ(histogram.Summary().p99_us, 123.457);  // capped at the largest sample
+}
+
+TEST(LatencyHistogram, EveryBucketHoldsItsRangeAndIsAtMostOneSixteenthWide) {
+  for (std::size_t bucket = 0; bucket + 1 < LatencyHistogram::kBuckets; ++bucket) {
+    const std::uint64_t lower = LatencyHistogram::LowerEdge(bucket), upper = LatencyHistogram::UpperEdge(bucket);
+    ASSERT_EQ(LatencyHistogram::BucketOf(lower), bucket);
+    ASSERT_EQ(LatencyHistogram::BucketOf(upper - 1), bucket);
+    ASSERT_EQ(LatencyHistogram::BucketOf(upper), bucket + 1);
+    if (bucket >= 16) ASSERT_LE(static_cast<double>(upper) / static_cast<double>(lower), 1.0 + 1.0 / 16.0);
+  }
+  EXPECT_EQ(LatencyHistogram::BucketOf(~std::uint64_t{0}), LatencyHistogram::kBuckets - 1);
+}
+
+TEST(LatencyHistogram, MemoryIsFixedWhateverTheNumberOfSamples) {
+  EXPECT_LE(sizeof(LatencyHistogram), 8u * 1024u);
+  LatencyHistogram histogram;
+  for (int i = 0; i < 1'000'000; ++i) histogram.Add(std::chrono::nanoseconds(40'000 + i % 1000));
+  EXPECT_EQ(histogram.Summary().count, 1'000'000u);
 }
 
 std::vector<std::uint8_t> PayloadOf(std::span<const std::uint8_t> frame) { return {frame.begin() + 8, frame.end()}; }
