@@ -1,5 +1,16 @@
 // An RL-Glue 3 core that serves many sessions and survives its peers: `rlbridge core` is this
-// class plus flags. One io_context, one thread, everything asynchronous.
+// class plus flags. Everything asynchronous, one io_context per thread.
+//
+// Ports and threads. The core listens on one port or several (ServerOptions::ports). Each port is
+// its own grouping scope: a session is formed only of connections that came in on the same port,
+// which is how unmodified reference experiments (who send no session name and can only choose
+// RLGLUE_PORT) run side by side: one port each. A port and every connection and session it
+// accepts live on one io_context, run by one thread; ports are dealt round-robin over
+// ServerOptions::threads io_contexts. So a session never moves between threads and nothing of a
+// session is shared with another thread (only the counters below, which are atomic).
+//
+// Sources. A connection from a source that ServerOptions::allow does not allow is closed at
+// accept, before a byte is read, with one warning naming the address and the --allow to add.
 //
 // Sessions. Every connection first sends its handshake (connection type 1/2/3, any payload;
 // nothing is sent back). It then joins a session by this rule (session_grouping.h):
@@ -24,6 +35,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "codec/net/server_options.h"
 
@@ -42,15 +54,17 @@ class CoreServer {
   CoreServer(const CoreServer&) = delete;
   CoreServer& operator=(const CoreServer&) = delete;
 
-  std::uint16_t bound_port() const;
+  std::uint16_t bound_port() const;  // the first port's
+  std::vector<std::uint16_t> bound_ports() const;  // every port, in the order given
 
-  // Serves on the calling thread until Stop() or until `sessions` sessions have ended and every
-  // connection is closed.
+  // Serves on the calling thread (and threads - 1 more) until Stop() or until every port has served
+  // its `sessions` sessions and every connection is closed.
   void Run();
   // From any thread: stop accepting, end every session as at a normal end.
   void Stop();
 
-  // For work that must share the server's thread, e.g. a signal_set (cancel it in on_finished).
+  // The first thread's io_context (the calling thread's in Run), for work that must share it, e.g.
+  // a signal_set (cancel it in on_finished, which runs there).
   boost::asio::io_context& io_context();
 
   // Safe from any thread.

@@ -7,7 +7,9 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
 
+#include "codec/net/allow_list.h"
 #include "codec/wire/codes.h"
 #include "codec/wire/limits.h"
 
@@ -17,9 +19,18 @@ struct ServerOptions {
   // Loopback unless told otherwise (the reference binds every interface; we do not by default).
   std::string host = std::string(wire::kDefaultHost);
   std::uint16_t port = wire::kDefaultPort;  // 0 = an ephemeral port, see CoreServer::bound_port()
-  // 0 = serve until Stop(); N = stop taking connections once N sessions have started and return
-  // from Run() when they have ended (1 = one session, like rl_glue).
+  // Non-empty: listen on each of these instead of `port` (0 = an ephemeral port each). Every port
+  // is its own grouping scope: a session never mixes peers that came in on different ports.
+  std::vector<std::uint16_t> ports;
+  // 0 = serve until Stop(); N = on each port, stop taking connections once N sessions have
+  // started there; Run() returns when every port's N sessions have ended (1 = like rl_glue).
   int sessions = 0;
+  // Threads serving the ports, one io_context each; 0 = the hardware threads. A port, with every
+  // connection and session it accepts, stays on one thread; ports are dealt round-robin, and
+  // threads beyond the number of ports are not started.
+  int threads = 0;
+  // The sources whose connections are accepted; any other is closed at accept, unread.
+  AllowList allow = AllowList::LoopbackOnly();
 
   // Deadlines (a zero duration turns one off).
   // From accept to a complete handshake frame: a client that connects and says nothing is dropped.
@@ -36,8 +47,9 @@ struct ServerOptions {
 
   wire::Limits limits;
 
-  // Called on the server's thread once it will serve nothing more (Stop(), or `sessions`
-  // sessions ended); lets a caller cancel its own pending work (e.g. a signal_set) so Run returns.
+  // Called on the first thread (the one that called Run) once no port will serve anything more
+  // (Stop(), or every port's `sessions` sessions ended); lets a caller cancel its own pending
+  // work there (e.g. a signal_set) so Run returns.
   std::function<void()> on_finished;
 };
 

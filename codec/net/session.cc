@@ -19,9 +19,10 @@ constexpr std::array<Role, 3> kRoles = {Role::kExperiment, Role::kAgent, Role::k
 // reply, so this only bounds the memory a flooding client can make us hold.
 constexpr std::size_t kFormingBacklogBytes = 64 * 1024;
 
-std::string MakeLabel(std::uint64_t id, const std::optional<std::string>& name) {
+std::string MakeLabel(std::uint64_t id, const std::optional<std::string>& name, std::uint16_t port) {
   std::string label = "session " + std::to_string(id);
   if (name) label.append(" '").append(PrintableName(*name)).append("'");
+  if (port != 0) label.append(" on port ").append(std::to_string(port));
   return label;
 }
 
@@ -46,10 +47,10 @@ std::string JoinNames(const std::vector<std::string>& names) {
 }  // namespace
 
 Session::Session(asio::io_context& io, std::uint64_t id, std::optional<std::string> name,
-                 const ServerOptions& options, SessionOwner& owner)
+                 const ServerOptions& options, SessionOwner& owner, std::uint16_t port)
     : id_(id),
       name_(std::move(name)),
-      label_(MakeLabel(id_, name_)),
+      label_(MakeLabel(id_, name_, port)),
       options_(options),
       owner_(owner),
       idle_timer_(io) {}

@@ -44,12 +44,13 @@ class Session final : public ConnectionListener, public std::enable_shared_from_
  public:
   using Clock = std::chrono::steady_clock;
 
+  // `port`: named in the label ("session 3 on port 4097") when the core has several; 0 = not named.
   Session(asio::io_context& io, std::uint64_t id, std::optional<std::string> name, const ServerOptions& options,
-          SessionOwner& owner);
+          SessionOwner& owner, std::uint16_t port = 0);
 
   std::uint64_t id() const { return id_; }
   const std::optional<std::string>& name() const { return name_; }
-  const std::string& label() const { return label_; }  // "session 3" or "session 3 'bench-a'"
+  const std::string& label() const { return label_; }  // "session 3", "session 3 'bench-a'", "session 3 on port 4097"
   bool started() const { return started_at_.has_value(); }
   bool ended() const { return state_ == State::kEnded; }
   SessionSlots slots() const;

@@ -15,8 +15,11 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
+#include "codec/net/allow_list.h"
 #include "codec/net/core_server.h"
 #include "tools/cli/command.h"
 
@@ -25,7 +28,10 @@ namespace {
 
 struct CoreFlags {
   std::optional<std::string> host;
-  std::optional<int> port;
+  std::vector<int> ports;            // --port, repeatable
+  std::vector<std::string> ranges;   // --ports FIRST-LAST, repeatable
+  std::vector<std::string> allow;    // --allow NETWORK, repeatable
+  int threads = 0;
   int sessions = 0;
   double handshake_timeout_s = 5;
   double reply_timeout_s = 0;
@@ -54,6 +60,23 @@ std::optional<std::uint16_t> PortFromEnvironment() {
   return static_cast<std::uint16_t>(value);
 }
 
+// "4096-4111" (or one port "4096") -> its ports; nullopt when it is not such a range.
+std::optional<std::vector<std::uint16_t>> ParsePortRange(const std::string& text) {
+  const std::size_t dash = text.find('-');
+  auto number = [](const std::string& part) -> std::optional<long> {
+    if (part.empty() || part.find_first_not_of("0123456789") != std::string::npos || part.size() > 5) return std::nullopt;
+    const long value = std::stol(part);
+    if (value < 1 || value > 65535) return std::nullopt;
+    return value;
+  };
+  const auto first = number(text.substr(0, dash));
+  const auto last = dash == std::string::npos ? first : number(text.substr(dash + 1));
+  if (!first || !last || *last < *first) return std::nullopt;
+  std::vector<std::uint16_t> ports;
+  for (long port = *first; port <= *last; ++port) ports.push_back(static_cast<std::uint16_t>(port));
+  return ports;
+}
+
 int RunCore(const CoreFlags& flags) {
   // stdout carries only the "listening" line that scripts wait for; the log goes to stderr.
   auto logger = spdlog::stderr_color_mt("core");
@@ -66,11 +89,32 @@ int RunCore(const CoreFlags& flags) {
   } else if (const char* host = std::getenv("RLGLUE_HOST"); host && *host) {
     options.host = host;
   }
-  if (flags.port) {
-    options.port = static_cast<std::uint16_t>(*flags.port);
-  } else if (auto port = PortFromEnvironment()) {
-    options.port = *port;
+  for (int port : flags.ports) options.ports.push_back(static_cast<std::uint16_t>(port));
+  for (const std::string& range : flags.ranges) {
+    const auto ports = ParsePortRange(range);
+    if (!ports) {
+      std::cerr << "rlbridge core: --ports " << range << ": expected FIRST-LAST, e.g. --ports 4096-4111 (1..65535, "
+                << "FIRST <= LAST)\n";
+      return 2;
+    }
+    options.ports.insert(options.ports.end(), ports->begin(), ports->end());
   }
+  if (options.ports.empty()) {
+    if (auto port = PortFromEnvironment()) options.port = *port;
+  }
+  try {
+    net::RequireAllowListForBind("rlbridge core", options.host, !flags.allow.empty());
+  } catch (const std::invalid_argument& e) {
+    std::cerr << e.what() << "\n";  // it names the command
+    return 2;
+  }
+  try {
+    options.allow = net::AllowList::FromNetworks(flags.allow);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "rlbridge core: " << e.what() << "\n";
+    return 2;
+  }
+  options.threads = flags.threads;
   options.sessions = flags.sessions;
   options.handshake_timeout = Milliseconds(flags.handshake_timeout_s);
   options.reply_timeout = Milliseconds(flags.reply_timeout_s);
@@ -101,11 +145,18 @@ int RunCore(const CoreFlags& flags) {
     server->Stop();
   });
 
-  // The reference core's line, word for word: scripts wait for it (and read the port from it).
-  std::printf("RL-Glue is listening for connections on port=%d\n", static_cast<int>(server->bound_port()));
+  // The reference core's line, word for word, once per port: scripts wait for it (and read the
+  // port from it).
+  const auto ports = server->bound_ports();
+  for (std::uint16_t port : ports) std::printf("RL-Glue is listening for connections on port=%d\n", static_cast<int>(port));
   std::fflush(stdout);
-  spdlog::info("core: listening on {}:{}{}", options.host, server->bound_port(),
-               options.sessions > 0 ? " for " + std::to_string(options.sessions) + " session(s)" : std::string());
+  std::string where;
+  for (std::uint16_t port : ports) where.append(where.empty() ? "" : ", ").append(options.host + ":" + std::to_string(port));
+  spdlog::info("core: listening on {}{}; sources allowed: {}", where,
+               options.sessions > 0 ? " for " + std::to_string(options.sessions) + " session(s)" +
+                                          (ports.size() > 1 ? " on each port" : "")
+                                    : std::string(),
+               options.allow.ToString());
 
   server->Run();
   return 0;
@@ -119,12 +170,29 @@ void AddCoreCommand(CLI::App& root, int& exit_code) {
       "reference does, serves many sessions at once and ends only the session of a faulty peer");
   command->add_option("--host", flags->host,
                       "address to listen on (default: RLGLUE_HOST, else 127.0.0.1; the reference binds all)");
-  command->add_option("--port", flags->port, "port to listen on; 0 = any free port (default: RLGLUE_PORT, else 4096)")
-      ->check(CLI::Range(0, 65535));
+  command
+      ->add_option("--port", flags->ports,
+                   "port to listen on, repeatable (each port its own sessions); 0 = any free port (default: "
+                   "RLGLUE_PORT, else 4096)")
+      ->check(CLI::Range(0, 65535))
+      ->allow_extra_args(false);
+  command->add_option("--ports", flags->ranges, "listen on every port of FIRST-LAST too, e.g. 4096-4111 (repeatable)")
+      ->allow_extra_args(false);
   command->add_option("--sessions", flags->sessions,
-                      "exit after this many sessions (0 = serve until SIGINT/SIGTERM; 1 = like rl_glue)")
+                      "on each port, serve this many sessions; exit once every port has (0 = serve until "
+                      "SIGINT/SIGTERM; 1 = like rl_glue)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  command->add_option("--threads", flags->threads,
+                      "threads serving the ports (0 = the hardware threads); a port and its sessions stay on one "
+                      "thread, so more threads than ports are not started")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  command->add_option("--allow", flags->allow,
+                      "source network allowed to connect, repeatable (10.1.0.0/16, 192.168.1.7, fd00::/8); others are "
+                      "closed at accept; default: loopback only; required to listen beyond loopback "
+                      "(--allow 0.0.0.0/0 lets every IPv4 source in)")
+      ->allow_extra_args(false);
   command->add_option("--handshake-timeout", flags->handshake_timeout_s,
                       "seconds a new connection may take to send its handshake (0 = no limit)")
       ->check(CLI::NonNegativeNumber)
@@ -150,6 +218,11 @@ void AddCoreCommand(CLI::App& root, int& exit_code) {
       "other payload (reference codecs send none) joins the oldest forming anonymous session that lacks its "
       "role, else starts a new one. A second agent or environment never replaces a live one: when named it is "
       "rejected (kRLTerm, closed), when anonymous it forms the next session.\n"
+      "Ports: each --port / --ports port is its own grouping scope (a session never mixes peers of two "
+      "ports) and prints its own 'RL-Glue is listening for connections on port=N' line; run unmodified "
+      "experiments side by side with one port each (RLGLUE_PORT). --sessions N counts per port.\n"
+      "Named sessions (session=<name>, sent by rlbridge clients) keep a session to one's own peers; anonymous "
+      "reference peers can only be kept apart by port and by --allow.\n"
       "Faults (disconnect, deadline, unknown or mismatched code, cut frame, count over the limits) end only "
       "that session: agent and environment get kRLTerm, the experiment is closed, and a warning names the "
       "session, peer, role, address, message and reason.");
