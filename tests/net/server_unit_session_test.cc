@@ -343,6 +343,35 @@ TEST_F(ServerSessionTest, ExperimentLeavingAfterItsFirstRequestFreesItsPlace) {
   trio.Init();
 }
 
+// Each port groups alone: an environment of port A and an agent of port B never form a session,
+// whatever the order they arrive in.
+TEST_F(ServerSessionTest, SessionsNeverMixPeersOfTwoPorts) {
+  ServerOptions options;
+  options.ports = {0, 0};
+  options.threads = 2;
+  ServerThread server(std::move(options));
+  const auto ports = server.server().bound_ports();
+  ASSERT_EQ(ports.size(), 2u);
+  ASSERT_NE(ports[0], ports[1]);
+  Peer env_a(ports[0], Role::kEnvironment);
+  Peer agent_b(ports[1], Role::kAgent);
+  Peer experiment_a(ports[0], Role::kExperiment);
+  ASSERT_TRUE(experiment_a.Send(wire::RLInit{}));
+  Peer env_b(ports[1], Role::kEnvironment);
+  Peer experiment_b(ports[1], Role::kExperiment);
+  Peer agent_a(ports[0], Role::kAgent);
+  auto init = [](Peer& experiment, Peer& env, Peer& agent, const std::string& task_spec) {
+    ASSERT_TRUE(std::holds_alternative<wire::EnvInit>(env.Expect<wire::EnvRequest>()));
+    env.Send(wire::EnvInitTaskSpec{task_spec});
+    ASSERT_TRUE(std::holds_alternative<wire::AgentInit>(agent.Expect<wire::AgentRequest>()));
+    agent.Send(wire::AgentInitDone{});
+    EXPECT_EQ(std::get<wire::RLInitReply>(experiment.Expect<wire::ExperimentReply>()).task_spec, task_spec);
+  };
+  init(experiment_a, env_a, agent_a, "port a");
+  ASSERT_TRUE(experiment_b.Send(wire::RLInit{}));
+  init(experiment_b, env_b, agent_b, "port b");
+}
+
 TEST_F(ServerSessionTest, StopEndsEverySessionLikeANormalEnd) {
   auto server = std::make_unique<ServerThread>();
   Trio trio(server->port());

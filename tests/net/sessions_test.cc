@@ -138,6 +138,77 @@ TEST(CoreSessions, InterleavedStepsAcrossSessionsMatchEachSessionAlone) {
   sessions.clear();  // closes the experiments: every agent and environment thread must end cleanly
 }
 
+// Twelve unmodified experiments at once, as reference programs run them: anonymous peers, each
+// experiment with its own port (RLGLUE_PORT), all started at the same moment from their own
+// threads, so arrivals on different ports interleave freely.
+void ExpectOnePortEachForADozenAnonymousExperiments(const std::vector<std::string>& core_arguments) {
+  constexpr int kExperiments = 12;
+  CoreProcess core(core_arguments, kExperiments);
+  ASSERT_EQ(core.ports().size(), static_cast<std::size_t>(kExperiments));
+  std::vector<SessionPlan> plans = DistinctPlans(kExperiments, /*named=*/false);
+  for (int i = 0; i < kExperiments; i += 3) {
+    plans[i].shape.observation_doubles = 0;  // three kinds: ints only, ints and doubles, big
+    plans[i + 2].shape.observation_ints = 2'000;
+  }
+  std::vector<SessionResults> solo;
+  for (int i = 0; i < kExperiments; ++i) solo.push_back(RunSession(core.ports()[i], plans[i]));
+
+  std::vector<std::unique_ptr<ClientSession>> sessions(kExperiments);
+  std::vector<std::thread> starters;
+  for (int i = 0; i < kExperiments; ++i) {
+    starters.emplace_back([&, i] { sessions[i] = std::make_unique<ClientSession>(core.ports()[i], plans[i]); });
+  }
+  for (std::thread& starter : starters) starter.join();
+  for (int i = 0; i < kExperiments; ++i) {
+    const SessionResults together = sessions[i]->Wait();
+    EXPECT_EQ(sessions[i]->error(), "") << "experiment " << i;
+    EXPECT_EQ(together, solo[i]) << "experiment " << i << " together: " << Describe(together)
+                                 << "\nalone: " << Describe(solo[i]);
+  }
+  EXPECT_TRUE(core.Running());
+}
+
+TEST(CoreSessions, ADozenAnonymousExperimentsOnePortEachAllPass) { ExpectOnePortEachForADozenAnonymousExperiments({}); }
+
+TEST(CoreSessions, ADozenAnonymousExperimentsOnFourThreadsAllPass) {
+  ExpectOnePortEachForADozenAnonymousExperiments({"--threads", "4"});
+}
+
+TEST(CoreSessions, SessionLimitCountsPerPort) {
+  CoreProcess core({"--sessions", "1"}, 2);
+  const std::vector<SessionPlan> plans = DistinctPlans(2, /*named=*/false);
+  RunSession(core.ports()[0], plans[0]);
+  ASSERT_TRUE(core.Running()) << "the core exited before its second port had served its session";
+  RunSession(core.ports()[1], plans[1]);
+  const std::optional<int> status = core.process().WaitForExit(kEventDeadline);
+  ASSERT_TRUE(status.has_value()) << "the core was still running after one session on each port";
+  EXPECT_EQ(DescribeWaitStatus(*status), "exited with status 0");
+}
+
+// With --allow 127.0.0.1/32 a client from 127.0.0.2 is closed before it is read: its agent
+// handshake joins nothing, so the anonymous 127.0.0.1 triple after it forms its session alone.
+TEST(CoreSessions, SourceOutsideTheAllowListIsRefusedAndNeverReachesASession) {
+  CoreProcess core({"--allow", "127.0.0.1/32"});
+  const SessionPlan plan = DistinctPlans(1, /*named=*/false)[0];
+  const SessionResults solo = RunSession(core.port(), plan);
+  RawConnection outsider(core.port(), "127.0.0.2");
+  outsider.Send(Frame(wire::ToInt(wire::Code::kAgentConnection)));
+  std::vector<Bytes> frames;
+  EXPECT_TRUE(outsider.WaitForClose(&frames)) << "the core kept a connection from 127.0.0.2 open";
+  EXPECT_TRUE(frames.empty());
+  SessionResults results;
+  ASSERT_NO_THROW(results = RunSession(core.port(), plan));
+  EXPECT_EQ(results, solo) << Describe(results);
+  EXPECT_TRUE(core.Running());
+}
+
+TEST(CoreSessions, ListeningBeyondLoopbackWithoutAllowIsAUsageError) {
+  ChildProcess core({RlbridgeBinary(), "core", "--host", "0.0.0.0", "--port", "0"});
+  const std::optional<int> status = core.WaitForExit(kEventDeadline);
+  ASSERT_TRUE(status.has_value()) << "the core started listening on 0.0.0.0 without --allow";
+  EXPECT_EQ(DescribeWaitStatus(*status), "exited with status 2");
+}
+
 TEST(CoreSessions, CoreWithASessionLimitExitsCleanlyAfterIt) {
   CoreProcess core({"--sessions", "2"});
   const std::vector<SessionPlan> plans = DistinctPlans(2, /*named=*/true);

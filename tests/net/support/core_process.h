@@ -1,5 +1,6 @@
-// The real `rlbridge core` binary on an ephemeral port: started with `--port 0`, ready once it
-// has printed "RL-Glue is listening for connections on port=N" (the port is read from that line).
+// The real `rlbridge core` binary on ephemeral ports: started with `--port 0` (once per port),
+// ready once it has printed "RL-Glue is listening for connections on port=N" for each (the ports
+// are read from those lines).
 #pragma once
 
 #include <cstdint>
@@ -17,15 +18,16 @@ class CoreProcess {
  public:
   // Throws std::runtime_error (failing the test with the reason) if the core does not print its
   // port within a bounded wait.
-  explicit CoreProcess(const std::vector<std::string>& extra_arguments = {});
+  explicit CoreProcess(const std::vector<std::string>& extra_arguments = {}, int port_count = 1);
 
-  std::uint16_t port() const { return port_; }
+  std::uint16_t port() const { return ports_.front(); }
+  const std::vector<std::uint16_t>& ports() const { return ports_; }
   ChildProcess& process() { return process_; }
   bool Running() { return process_.Running(); }
 
  private:
   ChildProcess process_;
-  std::uint16_t port_ = 0;
+  std::vector<std::uint16_t> ports_;
 };
 
 }  // namespace rlbridge::testing

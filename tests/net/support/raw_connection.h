@@ -31,6 +31,9 @@ class RawConnection {
  public:
   // Connects to 127.0.0.1:port with TCP_NODELAY; throws std::runtime_error on failure.
   explicit RawConnection(std::uint16_t port);
+  // The same from a chosen loopback source address (e.g. "127.0.0.2"): the socket is bound to it
+  // before connect, so the core sees that source.
+  RawConnection(std::uint16_t port, const std::string& source_address);
   ~RawConnection();
   RawConnection(RawConnection&& other) noexcept;
   RawConnection& operator=(RawConnection&&) = delete;
