@@ -1,6 +1,7 @@
-// The human-readable columns of a transcript line: the code's name and the decoded payload,
-// in the notation of shared/interop/traces/README.md (`str(n)='...'`, `adt{ints=[..] ...}`,
-// `i32=`, `u32=`, `f64=`). The payload is decoded with codec/wire for the stream it travelled on.
+// The human-readable columns of a transcript line: the code's name and the decoded message. The
+// byte columns keep the format of shared/interop/traces/README.md; the decoded column is the
+// codec's own notation (codec/wire/format.h, as `rlbridge decode` and the logs print it), from
+// the message parsed for the stream it travelled on.
 #pragma once
 
 #include <cstdint>

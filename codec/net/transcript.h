@@ -4,7 +4,8 @@
 // saw them, so a failing session can be diffed against a reference one (ignore the t_rel_s
 // column and the `#` event lines).
 //
-// Differences from the reference files, by construction: N is the order in which connections
+// Differences from the reference files, by construction: the decoded column is the codec's own
+// notation (codec/wire/format.h), the byte columns are the reference's; N is the order in which connections
 // joined the session (the handshake), not the order of their SYN; t_rel_s counts from the accept
 // of the session's first connection; `#` lines are the events the core observes (SYN = accepted,
 // FIN client->core = end of stream, FIN core->client = we closed, RST = the connection failed);

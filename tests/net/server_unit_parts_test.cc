@@ -13,6 +13,7 @@
 #include "codec/net/latency_summary.h"
 #include "codec/net/session_grouping.h"
 #include "codec/wire/encoder.h"
+#include "codec/wire/format.h"
 
 namespace rlbridge::net {
 namespace {
@@ -176,18 +177,33 @@ TEST(LatencyHistogram, MemoryIsFixedWhateverTheNumberOfSamples) {
 
 std::vector<std::uint8_t> PayloadOf(std::span<const std::uint8_t> frame) { return {frame.begin() + 8, frame.end()}; }
 
-TEST(DecodePayloadText, UsesTheReferenceTranscriptNotation) {
+// The decoded column of a --record transcript is the codec's own notation (codec/wire/format.h).
+TEST(DecodePayloadText, UsesTheCodecsFormatNotation) {
   wire::Encoder encoder;
-  const auto step = PayloadOf(encoder.Encode(
-      wire::RLStepReply{0, 0.0, wire::AbstractType{{1}, {}, {}}, wire::AbstractType{{1}, {0.5}, "ab"}}));
-  EXPECT_EQ(DecodePayloadText(Role::kExperiment, Direction::kCoreToClient, false, 22, step, {}),
-            "i32=0 f64=0.0 adt{ints=[1] doubles=[] chars=''} adt{ints=[1] doubles=[0.5] chars='ab'}");
-  const auto message = PayloadOf(encoder.Encode(wire::AgentMessage{"hi"}));
-  EXPECT_EQ(DecodePayloadText(Role::kAgent, Direction::kCoreToClient, false, 10, message, {}), "str(2)='hi'");
-  const auto episode = PayloadOf(encoder.Encode(wire::RLEpisode{3}));
-  EXPECT_EQ(DecodePayloadText(Role::kExperiment, Direction::kClientToCore, false, 27, episode, {}), "u32=3");
-  const auto big = PayloadOf(encoder.Encode(wire::RLReturnReply{7.8125e147}));
-  EXPECT_EQ(DecodePayloadText(Role::kExperiment, Direction::kCoreToClient, false, 24, big, {}), "f64=7.8125e+147");
+  const wire::ExperimentReply step =
+      wire::RLStepReply{0, 0.1, wire::AbstractType{{1}, {}, {}}, wire::AbstractType{{1}, {0.5}, "ab"}};
+  EXPECT_EQ(DecodePayloadText(Role::kExperiment, Direction::kCoreToClient, false, 22, PayloadOf(encoder.Encode(step)), {}),
+            wire::ToString(step));
+  const wire::AgentRequest message = wire::AgentMessage{"hi\tthere"};
+  EXPECT_EQ(DecodePayloadText(Role::kAgent, Direction::kCoreToClient, false, 10, PayloadOf(encoder.Encode(message)), {}),
+            wire::ToString(message));
+  const wire::ExperimentRequest episode = wire::RLEpisode{3};
+  EXPECT_EQ(DecodePayloadText(Role::kExperiment, Direction::kClientToCore, false, 27, PayloadOf(encoder.Encode(episode)), {}),
+            wire::ToString(episode));
+  const wire::EnvReply big = wire::EnvStepResult{1, 7.8125e147, wire::AbstractType{{}, {1e-300}, {}}};
+  EXPECT_EQ(DecodePayloadText(Role::kEnvironment, Direction::kClientToCore, false, 13, PayloadOf(encoder.Encode(big)), {}),
+            wire::ToString(big));
+  const wire::Connect handshake{1, "session=a"};
+  EXPECT_EQ(DecodePayloadText(Role::kExperiment, Direction::kClientToCore, true, 1, PayloadOf(encoder.Encode(handshake)), {}),
+            wire::ToString(handshake));
+}
+
+TEST(DecodePayloadText, StaysOneLineWhateverTheStringHolds) {
+  wire::Encoder encoder;
+  const wire::AgentRequest message = wire::AgentMessage{"a\tb\nc"};
+  const std::string text =
+      DecodePayloadText(Role::kAgent, Direction::kCoreToClient, false, 10, PayloadOf(encoder.Encode(message)), {});
+  EXPECT_EQ(text.find_first_of("\t\n"), std::string::npos) << text;
 }
 
 TEST(DecodePayloadText, UnknownCodesAndBadPayloadsAreMarkedNotHidden) {

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "codec/wire/format.h"
 #include "tests/net/server_unit_peer.h"
 
 namespace rlbridge::net::testing {
@@ -436,10 +437,19 @@ TEST_F(ServerSessionTest, RecordWritesOneTranscriptPerConnectionAndOneForTheSess
   };
   const std::string env_text = read(dir / "session-1-rec.conn1-environment.txt");
   EXPECT_NE(env_text.find("1\t"), std::string::npos);
-  EXPECT_NE(env_text.find("client->core\tenvironment\t3\tkEnvironmentConnection\t11\t73657373696f6e3d726563\t'session=rec'"), std::string::npos) << env_text;
-  EXPECT_NE(env_text.find("core->client\tenvironment\t11\tkEnvInit\t0\t\t"), std::string::npos) << env_text;
+  // Byte columns as in shared/interop/traces; the decoded column in the codec's notation (format.h).
+  const std::string handshake = wire::ToString(wire::Connect{3, "session=rec"});
+  EXPECT_NE(env_text.find("client->core\tenvironment\t3\tkEnvironmentConnection\t11\t73657373696f6e3d726563\t" +
+                          handshake + "\n"),
+            std::string::npos)
+      << env_text;
+  EXPECT_NE(env_text.find("core->client\tenvironment\t11\tkEnvInit\t0\t\t" + wire::ToString(wire::EnvRequest{wire::EnvInit{}}) + "\n"),
+            std::string::npos)
+      << env_text;
   EXPECT_NE(env_text.find("client->core\tenvironment\t11\tkEnvInit\t23\t00000013"), std::string::npos) << env_text;
-  EXPECT_NE(env_text.find("str(19)='VERSION RL-Glue-3.0'"), std::string::npos) << env_text;
+  EXPECT_NE(env_text.find("\t" + wire::ToString(wire::EnvReply{wire::EnvInitTaskSpec{"VERSION RL-Glue-3.0"}}) + "\n"),
+            std::string::npos)
+      << env_text;
   EXPECT_NE(env_text.find("core->client\tenvironment\t35\tkRLTerm\t0"), std::string::npos) << env_text;
   const std::string session_text = read(dir / "session-1-rec.session.txt");
   EXPECT_NE(session_text.find("c3\t2\t"), std::string::npos) << session_text;  // the experiment's RL_init
