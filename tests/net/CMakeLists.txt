@@ -37,3 +37,11 @@ rlbridge_add_test(net_server_unit_tests
   LIBS rlbridge_net spdlog::spdlog LABELS unit)
 
 rlbridge_add_test(net_allow_list_tests SOURCES allow_list_test.cc LIBS rlbridge_net LABELS unit)
+
+# ChildProcess kills its child's process group, also from an aborting test (the helper aborts).
+add_executable(rlbridge_abort_helper support/abort_helper_main.cc)
+target_link_libraries(rlbridge_abort_helper PRIVATE rlbridge_net_test_support)
+rlbridge_add_test(net_child_process_tests SOURCES child_process_test.cc
+  LIBS rlbridge_net_test_support LABELS unit)
+target_compile_definitions(net_child_process_tests PRIVATE RLBRIDGE_ABORT_HELPER="$<TARGET_FILE:rlbridge_abort_helper>")
+add_dependencies(net_child_process_tests rlbridge_abort_helper)

@@ -7,8 +7,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
+#include <atomic>
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
+#include <mutex>
 #include <stdexcept>
 #include <thread>
 
@@ -18,31 +22,103 @@ namespace rlbridge::testing {
 
 using Clock = std::chrono::steady_clock;
 
+namespace {
+
+// The process groups of live children, readable from a signal handler (lock-free atomics, no
+// allocation); 0 = a free slot.
+constexpr std::size_t kMaxChildren = 256;
+std::array<std::atomic<pid_t>, kMaxChildren> live_groups{};
+
+struct PreviousAction {
+  int signal_number;
+  struct sigaction action;
+};
+constexpr std::array kFatalSignals = {SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGTERM, SIGINT, SIGHUP};
+std::array<PreviousAction, kFatalSignals.size()> previous_actions{};
+
+void KillLiveGroups() {
+  for (auto& group : live_groups) {
+    const pid_t pgid = group.load();
+    if (pgid > 0) ::kill(-pgid, SIGKILL);
+  }
+}
+
+void OnFatalSignal(int signal_number) {
+  KillLiveGroups();
+  for (const PreviousAction& previous : previous_actions) {
+    if (previous.signal_number != signal_number) continue;
+    ::sigaction(signal_number, &previous.action, nullptr);
+  }
+  // A fault or abort() happens again (or continues) under the previous handler once we return,
+  // with its own siginfo; an asynchronous signal must be raised again.
+  if (signal_number == SIGTERM || signal_number == SIGINT || signal_number == SIGHUP) ::raise(signal_number);
+}
+
+void InstallCleanupOnce() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    std::atexit(KillLiveGroups);
+    for (std::size_t i = 0; i < kFatalSignals.size(); ++i) {
+      struct sigaction action {};
+      action.sa_handler = OnFatalSignal;
+      sigemptyset(&action.sa_mask);
+      previous_actions[i].signal_number = kFatalSignals[i];
+      ::sigaction(kFatalSignals[i], &action, &previous_actions[i].action);
+    }
+  });
+}
+
+void RegisterGroup(pid_t pgid) {
+  for (auto& group : live_groups) {
+    pid_t free = 0;
+    if (group.compare_exchange_strong(free, pgid)) return;
+  }
+}
+
+void UnregisterGroup(pid_t pgid) {
+  for (auto& group : live_groups) {
+    pid_t expected = pgid;
+    if (group.compare_exchange_strong(expected, 0)) return;
+  }
+}
+
+}  // namespace
+
 ChildProcess::ChildProcess(const std::vector<std::string>& argv) {
   int pipe_fds[2];
   if (::pipe2(pipe_fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("pipe2: ") + std::strerror(errno));
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, pipe_fds[1], STDOUT_FILENO);
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
+  posix_spawnattr_setpgroup(&attributes, 0);  // its own group, led by the child
   std::vector<char*> args;
   for (const std::string& arg : argv) args.push_back(const_cast<char*>(arg.c_str()));
   args.push_back(nullptr);
-  const int error = ::posix_spawn(&pid_, args[0], &actions, nullptr, args.data(), environ);
+  InstallCleanupOnce();
+  const int error = ::posix_spawn(&pid_, args[0], &actions, &attributes, args.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attributes);
   ::close(pipe_fds[1]);
   if (error != 0) {
     ::close(pipe_fds[0]);
     throw std::runtime_error("cannot start " + argv[0] + ": " + std::strerror(error));
   }
   stdout_fd_ = pipe_fds[0];
+  RegisterGroup(pid_);
 }
 
 ChildProcess::~ChildProcess() {
+  // The whole group, also when the child has exited: what it started may still run (a group
+  // outlives its leader, so its id is not reused while anyone is in it).
+  ::kill(-pid_, SIGKILL);
   if (Running()) {
-    ::kill(pid_, SIGKILL);
     int status = 0;
     ::waitpid(pid_, &status, 0);
   }
+  UnregisterGroup(pid_);
   if (forwarder_.joinable()) forwarder_.join();  // the pipe is at EOF once the child is gone
   if (stdout_fd_ >= 0) ::close(stdout_fd_);
 }
