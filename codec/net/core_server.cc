@@ -24,6 +24,8 @@ namespace rlbridge::net {
 
 using asio::ip::tcp;
 
+namespace {
+
 // What every port's listener shares: the ids (unique across ports, so log lines and transcript
 // names never clash) and the counts the server reports. Atomics: listeners run on several threads.
 struct SharedCounts {
@@ -51,8 +53,6 @@ class Listener final : public ConnectionListener, public SessionOwner {
   }
 
   std::uint16_t bound_port() const { return bound_port_; }
-  asio::io_context& io() { return io_; }
-  int sessions_served() const { return sessions_ended_; }
 
   void Start() { Accept(); }
 
@@ -307,6 +307,8 @@ class Listener final : public ConnectionListener, public SessionOwner {
   bool stopping_ = false;
   bool finished_ = false;
 };
+
+}  // namespace
 
 class CoreServer::Impl {
  public:
