@@ -207,7 +207,8 @@ void AddCoreCommand(CLI::App& root, int& exit_code) {
       ->capture_default_str();
   command->add_option("--record", flags->record_dir,
                       "write each session's traffic to DIR as transcripts (<session>.connN-<role>.txt, "
-                      "<session>.session.txt) in the format of shared/interop/traces");
+                      "<session>.session.txt) in the format of shared/interop/traces, the decoded column in the codec's own "
+                      "notation (as `rlbridge decode` prints it)");
   command->add_option("--max-frame-bytes", flags->max_frame_bytes, "largest frame payload accepted")
       ->capture_default_str();
   command->add_option("--max-count", flags->max_count,
