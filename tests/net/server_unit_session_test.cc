@@ -373,6 +373,23 @@ TEST_F(ServerSessionTest, SessionsNeverMixPeersOfTwoPorts) {
   init(experiment_b, env_b, agent_b, "port b");
 }
 
+// Reading on while the session forms must not mean buffering without bound.
+TEST_F(ServerSessionTest, FormingExperimentFloodingRequestsIsClosedAndItsPlaceFreed) {
+  ServerThread server;
+  Peer flooder(server.port(), Role::kExperiment);
+  wire::Encoder encoder;
+  std::vector<std::uint8_t> flood;
+  for (int i = 0; i < 10'000; ++i) {
+    const auto frame = encoder.Encode(wire::RLStep{});
+    flood.insert(flood.end(), frame.begin(), frame.end());
+  }
+  flooder.SendBytes(flood);
+  EXPECT_TRUE(flooder.ClosedByServer());
+  ASSERT_TRUE(log.WaitFor("of further requests before its session started"));
+  Trio trio(server.port());
+  trio.Init();
+}
+
 TEST_F(ServerSessionTest, StopEndsEverySessionLikeANormalEnd) {
   auto server = std::make_unique<ServerThread>();
   Trio trio(server->port());
