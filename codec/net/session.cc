@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <type_traits>
 
-#include "codec/net/latency_summary.h"
 #include "codec/wire/parse.h"
 
 namespace rlbridge::net {
@@ -15,9 +14,15 @@ using wire::Role;
 
 constexpr std::array<Role, 3> kRoles = {Role::kExperiment, Role::kAgent, Role::kEnvironment};
 
-std::string MakeLabel(std::uint64_t id, const std::optional<std::string>& name) {
+// What a forming session's experiment may send beyond its first request (held until the session
+// starts) before that counts as a fault. Reference experiments send one request and wait for its
+// reply, so this only bounds the memory a flooding client can make us hold.
+constexpr std::size_t kFormingBacklogBytes = 64 * 1024;
+
+std::string MakeLabel(std::uint64_t id, const std::optional<std::string>& name, std::uint16_t port) {
   std::string label = "session " + std::to_string(id);
   if (name) label.append(" '").append(PrintableName(*name)).append("'");
+  if (port != 0) label.append(" on port ").append(std::to_string(port));
   return label;
 }
 
@@ -42,10 +47,10 @@ std::string JoinNames(const std::vector<std::string>& names) {
 }  // namespace
 
 Session::Session(asio::io_context& io, std::uint64_t id, std::optional<std::string> name,
-                 const ServerOptions& options, SessionOwner& owner)
+                 const ServerOptions& options, SessionOwner& owner, std::uint16_t port)
     : id_(id),
       name_(std::move(name)),
-      label_(MakeLabel(id_, name_)),
+      label_(MakeLabel(id_, name_, port)),
       options_(options),
       owner_(owner),
       idle_timer_(io) {}
@@ -240,6 +245,20 @@ void Session::PumpExperiment() {
   }
   pumping_ = false;
   if (state_ == State::kEnded) return;
+  if (request_waiting_ && state_ == State::kForming) {
+    // Keep reading while the session forms: pausing here would leave the close of an experiment
+    // that gave up (Ctrl-C, a dead script) unseen, and the next agent and environment would join
+    // a session whose experiment is gone.
+    if (experiment->buffered_bytes() > kFormingBacklogBytes) {
+      PeerFault(Role::kExperiment,
+                "sent more than " + std::to_string(kFormingBacklogBytes / 1024) +
+                    " KiB of further requests before its session started (RL-Glue experiments wait for each reply)",
+                PeerState::kConnected);
+      return;
+    }
+    experiment->ResumeReading();
+    return;
+  }
   if (request_waiting_) {
     experiment->PauseReading();
     return;
@@ -285,8 +304,7 @@ void Session::SampleStepLatency() {
   const auto steps = relay_.totals().env_steps;
   if (steps == steps_sampled_) return;
   steps_sampled_ = steps;
-  step_latencies_us_.push_back(
-      std::chrono::duration<float, std::micro>(Clock::now() - step_started_at_).count());
+  step_latencies_.Add(std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - step_started_at_));
 }
 
 // ---- connection events
@@ -425,7 +443,7 @@ void Session::End(const std::string& reason, std::optional<Role> faulty, PeerSta
 void Session::LogSummary(const std::string& how) const {
   const auto& totals = relay_.totals();
   const double seconds = started_at_ ? std::chrono::duration<double>(Clock::now() - *started_at_).count() : 0.0;
-  const auto latency = SummarizeLatencies(step_latencies_us_);
+  const auto latency = step_latencies_.Summary();
   char timing[160];
   if (latency.count > 0) {
     std::snprintf(timing, sizeof timing, "step latency mean %.1f us, p99 %.1f us", latency.mean_us, latency.p99_us);

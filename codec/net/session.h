@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "codec/net/connection.h"
+#include "codec/net/latency_summary.h"
 #include "codec/net/server_options.h"
 #include "codec/net/session_grouping.h"
 #include "codec/net/transcript.h"
@@ -43,12 +44,13 @@ class Session final : public ConnectionListener, public std::enable_shared_from_
  public:
   using Clock = std::chrono::steady_clock;
 
+  // `port`: named in the label ("session 3 on port 4097") when the core has several; 0 = not named.
   Session(asio::io_context& io, std::uint64_t id, std::optional<std::string> name, const ServerOptions& options,
-          SessionOwner& owner);
+          SessionOwner& owner, std::uint16_t port = 0);
 
   std::uint64_t id() const { return id_; }
   const std::optional<std::string>& name() const { return name_; }
-  const std::string& label() const { return label_; }  // "session 3" or "session 3 'bench-a'"
+  const std::string& label() const { return label_; }  // "session 3", "session 3 'bench-a'", "session 3 on port 4097"
   bool started() const { return started_at_.has_value(); }
   bool ended() const { return state_ == State::kEnded; }
   SessionSlots slots() const;
@@ -117,7 +119,7 @@ class Session final : public ConnectionListener, public std::enable_shared_from_
   std::optional<Clock::time_point> started_at_;
   Clock::time_point step_started_at_;
   std::uint64_t steps_sampled_ = 0;
-  std::vector<float> step_latencies_us_;
+  LatencyHistogram step_latencies_;  // fixed memory: a 10^9-step session costs what a short one does
 };
 
 }  // namespace rlbridge::net

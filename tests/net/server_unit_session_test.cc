@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "codec/wire/format.h"
 #include "tests/net/server_unit_peer.h"
 
 namespace rlbridge::net::testing {
@@ -330,6 +331,65 @@ TEST_F(ServerSessionTest, PeerLeavingAFormingSessionFreesItsPlace) {
   trio.Init();
 }
 
+// Its RL_init is read and held while the session forms; its close must still be seen.
+TEST_F(ServerSessionTest, ExperimentLeavingAfterItsFirstRequestFreesItsPlace) {
+  ServerThread server;
+  {
+    Peer early_experiment(server.port(), Role::kExperiment);
+    ASSERT_TRUE(early_experiment.Send(wire::RLInit{}));
+    ASSERT_TRUE(log.WaitFor(early_experiment.address() + " joined"));
+  }
+  ASSERT_TRUE(log.WaitFor("closed its connection before the session started"));
+  Trio trio(server.port());
+  trio.Init();
+}
+
+// Each port groups alone: an environment of port A and an agent of port B never form a session,
+// whatever the order they arrive in.
+TEST_F(ServerSessionTest, SessionsNeverMixPeersOfTwoPorts) {
+  ServerOptions options;
+  options.ports = {0, 0};
+  options.threads = 2;
+  ServerThread server(std::move(options));
+  const auto ports = server.server().bound_ports();
+  ASSERT_EQ(ports.size(), 2u);
+  ASSERT_NE(ports[0], ports[1]);
+  Peer env_a(ports[0], Role::kEnvironment);
+  Peer agent_b(ports[1], Role::kAgent);
+  Peer experiment_a(ports[0], Role::kExperiment);
+  ASSERT_TRUE(experiment_a.Send(wire::RLInit{}));
+  Peer env_b(ports[1], Role::kEnvironment);
+  Peer experiment_b(ports[1], Role::kExperiment);
+  Peer agent_a(ports[0], Role::kAgent);
+  auto init = [](Peer& experiment, Peer& env, Peer& agent, const std::string& task_spec) {
+    ASSERT_TRUE(std::holds_alternative<wire::EnvInit>(env.Expect<wire::EnvRequest>()));
+    env.Send(wire::EnvInitTaskSpec{task_spec});
+    ASSERT_TRUE(std::holds_alternative<wire::AgentInit>(agent.Expect<wire::AgentRequest>()));
+    agent.Send(wire::AgentInitDone{});
+    EXPECT_EQ(std::get<wire::RLInitReply>(experiment.Expect<wire::ExperimentReply>()).task_spec, task_spec);
+  };
+  init(experiment_a, env_a, agent_a, "port a");
+  ASSERT_TRUE(experiment_b.Send(wire::RLInit{}));
+  init(experiment_b, env_b, agent_b, "port b");
+}
+
+// Reading on while the session forms must not mean buffering without bound.
+TEST_F(ServerSessionTest, FormingExperimentFloodingRequestsIsClosedAndItsPlaceFreed) {
+  ServerThread server;
+  Peer flooder(server.port(), Role::kExperiment);
+  wire::Encoder encoder;
+  std::vector<std::uint8_t> flood;
+  for (int i = 0; i < 10'000; ++i) {
+    const auto frame = encoder.Encode(wire::RLStep{});
+    flood.insert(flood.end(), frame.begin(), frame.end());
+  }
+  flooder.SendBytes(flood);
+  EXPECT_TRUE(flooder.ClosedByServer());
+  ASSERT_TRUE(log.WaitFor("of further requests before its session started"));
+  Trio trio(server.port());
+  trio.Init();
+}
+
 TEST_F(ServerSessionTest, StopEndsEverySessionLikeANormalEnd) {
   auto server = std::make_unique<ServerThread>();
   Trio trio(server->port());
@@ -394,10 +454,19 @@ TEST_F(ServerSessionTest, RecordWritesOneTranscriptPerConnectionAndOneForTheSess
   };
   const std::string env_text = read(dir / "session-1-rec.conn1-environment.txt");
   EXPECT_NE(env_text.find("1\t"), std::string::npos);
-  EXPECT_NE(env_text.find("client->core\tenvironment\t3\tkEnvironmentConnection\t11\t73657373696f6e3d726563\t'session=rec'"), std::string::npos) << env_text;
-  EXPECT_NE(env_text.find("core->client\tenvironment\t11\tkEnvInit\t0\t\t"), std::string::npos) << env_text;
+  // Byte columns as in shared/interop/traces; the decoded column in the codec's notation (format.h).
+  const std::string handshake = wire::ToString(wire::Connect{3, "session=rec"});
+  EXPECT_NE(env_text.find("client->core\tenvironment\t3\tkEnvironmentConnection\t11\t73657373696f6e3d726563\t" +
+                          handshake + "\n"),
+            std::string::npos)
+      << env_text;
+  EXPECT_NE(env_text.find("core->client\tenvironment\t11\tkEnvInit\t0\t\t" + wire::ToString(wire::EnvRequest{wire::EnvInit{}}) + "\n"),
+            std::string::npos)
+      << env_text;
   EXPECT_NE(env_text.find("client->core\tenvironment\t11\tkEnvInit\t23\t00000013"), std::string::npos) << env_text;
-  EXPECT_NE(env_text.find("str(19)='VERSION RL-Glue-3.0'"), std::string::npos) << env_text;
+  EXPECT_NE(env_text.find("\t" + wire::ToString(wire::EnvReply{wire::EnvInitTaskSpec{"VERSION RL-Glue-3.0"}}) + "\n"),
+            std::string::npos)
+      << env_text;
   EXPECT_NE(env_text.find("core->client\tenvironment\t35\tkRLTerm\t0"), std::string::npos) << env_text;
   const std::string session_text = read(dir / "session-1-rec.session.txt");
   EXPECT_NE(session_text.find("c3\t2\t"), std::string::npos) << session_text;  // the experiment's RL_init
