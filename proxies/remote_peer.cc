@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <stdexcept>
+#include <vector>
 
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
@@ -14,6 +15,7 @@
 
 #include "codec/wire/encoder.h"
 #include "codec/wire/messages.h"
+#include "proxies/peer_acceptor.h"
 
 namespace rlbridge::proxies {
 
@@ -34,8 +36,11 @@ constexpr std::size_t kReadChunk = 64 * 1024;
 // After kRLTerm the remote usually answers at once and exits; we do not wait longer than this.
 constexpr std::chrono::milliseconds kTermAnswerWait{1000};
 
-std::string Endpoint(const tcp::endpoint& endpoint) {
-  return endpoint.address().to_string() + ":" + std::to_string(endpoint.port());
+std::string Endpoint(const tcp::endpoint& endpoint) { return EndpointText(endpoint); }
+
+// The proxies' parameter root on the command line: an agent proxy is `--agent rlglue`.
+std::string AllowFlag(wire::Role remote_role) {
+  return remote_role == wire::Role::kAgent ? "--agent.allow" : "--env.allow";
 }
 
 // poll() on a blocking descriptor: the sockets stay plain blocking sockets, and a deadline costs
@@ -79,6 +84,13 @@ void RemotePeer::Listen(const PeerOptions& options) {
   options_ = options;
   sockets_ = std::make_unique<Sockets>();
   const std::string where = options.host + ":" + std::to_string(options.port);
+  try {
+    net::RequireAllowListForBind(proxy_name_, options.host, options.allow_given);
+  } catch (const std::invalid_argument& refusal) {
+    sockets_.reset();
+    throw std::runtime_error(std::string(refusal.what()) + " (this proxy's parameter: " + AllowFlag(remote_role_) +
+                             " NETWORKS, comma-separated)");
+  }
   boost::system::error_code error;
   tcp::resolver resolver{sockets_->io};
   const auto endpoints = resolver.resolve(options.host, std::to_string(options.port),
@@ -115,56 +127,41 @@ void RemotePeer::Accept() {
   if (!listening()) Listen(options_);
   const std::string listen_address = Endpoint(sockets_->acceptor.local_endpoint());
   const bool forever = !options_.accept_timeout.has_value() || options_.accept_timeout->count() == 0;
-  const auto give_up_at = forever ? Clock::time_point::max() : Clock::now() + *options_.accept_timeout;
 
   spdlog::info("{}: waiting for a remote RL-Glue {} to connect to {}{}", proxy_name_, RoleText(), listen_address,
                forever ? " (no time limit)" : " for " + Seconds(*options_.accept_timeout));
-  if (!WaitReadable(sockets_->acceptor.native_handle(), forever ? std::nullopt : options_.accept_timeout)) {
+  AcceptOptions accept{.listener_name = proxy_name_ + " on " + listen_address,
+                       .allow = options_.allow,
+                       .allow_flag = AllowFlag(remote_role_) + " NETWORKS",
+                       .limits = options_.limits,
+                       .give_up_at = std::nullopt};
+  if (!forever) accept.give_up_at = Clock::now() + *options_.accept_timeout;
+  std::optional<AcceptedPeer> peer;
+  try {
+    peer = AcceptHandshakingPeer(sockets_->acceptor, accept);
+  } catch (const std::runtime_error& error) {
+    Close();
+    throw std::runtime_error(std::string(error.what()) + "; start the run again");
+  }
+  if (!peer) {
     Close();
     throw std::runtime_error(proxy_name_ + ": no remote RL-Glue " + RoleText() + " connected to " + listen_address +
-                             " within " + Seconds(*options_.accept_timeout) + " (accept_timeout); start the " +
-                             RoleText() + " program with RLGLUE_PORT=" + std::to_string(bound_port_) +
-                             " or raise accept_timeout (0 = wait forever)");
-  }
-  boost::system::error_code error;
-  sockets_->acceptor.accept(sockets_->socket, error);
-  if (error) {
-    Close();
-    throw std::runtime_error(proxy_name_ + ": accepting the remote " + RoleText() + " on " + listen_address +
-                             " failed: " + error.message() + "; start the run again");
+                             " and sent its handshake within " + Seconds(*options_.accept_timeout) +
+                             " (accept_timeout); start the " + RoleText() + " program with RLGLUE_PORT=" +
+                             std::to_string(bound_port_) + " or raise accept_timeout (0 = wait forever)");
   }
   // One remote per connection: a second client gets "connection refused" instead of a silent wait.
+  boost::system::error_code error;
   sockets_->acceptor.close(error);
-  sockets_->socket.set_option(tcp::no_delay(true), error);
-  const tcp::endpoint remote = sockets_->socket.remote_endpoint(error);
-  who_ = "remote " + RoleText() + " at " + (error ? std::string("an unknown address") : Endpoint(remote)) + " (" +
-         proxy_name_ + " on " + listen_address + ")";
-  frames_ = wire::FrameDecoder(options_.limits);
-  ReadHandshake(give_up_at, forever);
+  sockets_->socket = std::move(peer->socket);
+  frames_ = std::move(peer->frames);
+  who_ = "remote " + RoleText() + " at " + peer->address + " (" + proxy_name_ + " on " + listen_address + ")";
+  CheckRole(peer->handshake);
   spdlog::debug("{}: handshake read", who_);
 }
 
-void RemotePeer::ReadHandshake(Clock::time_point give_up_at, bool forever) {
+void RemotePeer::CheckRole(const wire::Connect& handshake) {
   const std::string role = RoleText();
-  std::optional<wire::Frame> frame;
-  while (!(frame = frames_.Next())) {
-    if (frames_.failed()) Fail("its handshake does not decode: " + frames_.error().Describe(),
-                                  "is that program an RL-Glue " + role + "?");
-    std::optional<std::chrono::milliseconds> left;
-    if (!forever) left = std::max(std::chrono::milliseconds(0),
-                                  std::chrono::duration_cast<std::chrono::milliseconds>(give_up_at - Clock::now()));
-    if (!WaitReadable(sockets_->socket.native_handle(), left))
-      Fail("connected but sent no RL-Glue handshake within accept_timeout", "is that program an RL-Glue " + role + "?");
-    const std::span<std::uint8_t> space = frames_.Prepare(kReadChunk);
-    boost::system::error_code error;
-    const std::size_t received = sockets_->socket.read_some(asio::buffer(space.data(), space.size()), error);
-    frames_.Commit(error ? 0 : received);
-    if (error) Fail("closed the connection before its RL-Glue handshake (" + error.message() + ")",
-                    "is that program an RL-Glue " + role + "? start it again");
-  }
-  wire::Connect handshake;
-  if (auto parse_error = wire::Parse(*frame, options_.limits, handshake))
-    Fail("its handshake does not decode: " + parse_error->Describe(), "is that program an RL-Glue " + role + "?");
   const std::optional<wire::Role> announced = wire::RoleFromConnectionCode(handshake.connection_type);
   if (announced == remote_role_) return;
   const std::string got = announced ? "an RL-Glue " + std::string(wire::RoleName(*announced)) + " (handshake " +
@@ -268,6 +265,10 @@ ListenParameters::ListenParameters(Parametrized* owner)
             Changeable::kBeforeStart),
       port_(owner, "port", wire::kDefaultPort, {0, 65535},
             "TCP port to listen on (0 = any free port, printed at start)", Changeable::kBeforeStart),
+      allow_(owner, "allow", std::string(),
+             "source networks that may connect, comma-separated (10.1.0.0/16,192.168.1.7); empty = loopback only, "
+             "and listening beyond loopback needs it",
+             Changeable::kBeforeStart),
       accept_timeout_(owner, "accept_timeout", 60, {0, {}},
                       "seconds to wait for the remote to connect; 0 = forever", Changeable::kBeforeStart),
       reply_timeout_(owner, "reply_timeout", 0, {0, {}},
@@ -281,6 +282,15 @@ PeerOptions ListenParameters::Options() const {
   };
   PeerOptions options;
   options.host = host_.Get();
+  std::vector<std::string> networks;
+  const std::string& allow = allow_.Get();
+  for (std::size_t begin = 0; begin < allow.size();) {
+    const std::size_t comma = std::min(allow.find(',', begin), allow.size());
+    if (comma > begin) networks.push_back(allow.substr(begin, comma - begin));
+    begin = comma + 1;
+  }
+  options.allow = net::AllowList::FromNetworks(networks);
+  options.allow_given = !networks.empty();
   options.port = static_cast<std::uint16_t>(port_.Get());
   options.accept_timeout = milliseconds(accept_timeout_);
   options.reply_timeout = milliseconds(reply_timeout_);

@@ -24,6 +24,7 @@
 #include <string>
 #include <string_view>
 
+#include "codec/net/allow_list.h"
 #include "codec/wire/codes.h"
 #include "codec/wire/frame_decoder.h"
 #include "codec/wire/limits.h"
@@ -35,6 +36,10 @@ namespace rlbridge::proxies {
 
 struct PeerOptions {
   std::string host = std::string(wire::kDefaultHost);
+  // Source networks admitted at accept; `allow_given` false = the default (loopback only), and then
+  // Listen refuses a host beyond loopback (net::RequireAllowListForBind).
+  net::AllowList allow = net::AllowList::LoopbackOnly();
+  bool allow_given = false;
   // 0 = an ephemeral port, printed when bound.
   std::uint16_t port = wire::kDefaultPort;
   // How long Accept waits for the remote to connect and send its handshake; nullopt = forever.
@@ -61,9 +66,11 @@ class RemotePeer {
   // The bound port while listening or connected; 0 before Listen.
   std::uint16_t port() const { return bound_port_; }
 
-  // Waits for one client and reads its handshake (Listen first if not listening). Throws on the
-  // accept timeout, an EOF before the handshake, or a handshake of another role. Stops listening
-  // afterwards: one remote per connection, as the reference core closes its listener.
+  // Waits for one client and reads its handshake (Listen first if not listening). A connection from
+  // a source `allow` does not admit is refused, and one that closes or sends no valid handshake (a
+  // port probe) is logged and skipped (proxies/peer_acceptor.h). Throws on the accept timeout or a
+  // handshake of another role. Stops listening afterwards: one remote per connection, as the
+  // reference core closes its listener.
   void Accept();
   bool connected() const;
 
@@ -104,7 +111,7 @@ class RemotePeer {
   wire::Frame ReceiveFrame(wire::Code request);
   // Bytes read into the decoder, 0 on EOF; throws when the deadline (if any) passes first.
   std::size_t ReadSome(std::optional<std::chrono::milliseconds> deadline, wire::Code request);
-  void ReadHandshake(std::chrono::steady_clock::time_point give_up_at, bool forever);
+  void CheckRole(const wire::Connect& handshake);
   [[noreturn]] void FailWrongCode(wire::Code request, std::int32_t code);
   [[noreturn]] void FailUndecodable(wire::Code request, const wire::Error& error);
   std::string RoleText() const;
@@ -121,7 +128,8 @@ class RemotePeer {
 // ---- What both proxies share.
 
 // The proxy parameters, declared on the component that owns them:
-//   host, port (0 = ephemeral), accept_timeout (s, 0 = forever), reply_timeout (s, 0 = no limit).
+//   host, port (0 = ephemeral), allow (source networks, comma-separated; empty = loopback only),
+//   accept_timeout (s, 0 = forever), reply_timeout (s, 0 = no limit).
 // They take effect at the next connection, hence Changeable::kBeforeStart.
 class ListenParameters {
  public:
@@ -131,6 +139,7 @@ class ListenParameters {
  private:
   Parameter<std::string> host_;
   Parameter<int> port_;
+  Parameter<std::string> allow_;
   Parameter<double> accept_timeout_;
   Parameter<double> reply_timeout_;
 };

@@ -12,3 +12,4 @@ add_library(rlbridge_conformance
 )
 target_link_libraries(rlbridge_conformance PUBLIC rlbridge_codec rlbridge_relay Boost::system Threads::Threads
                                            PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(rlbridge_conformance PUBLIC rlbridge_peer_acceptor)

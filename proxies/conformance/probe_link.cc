@@ -12,6 +12,7 @@
 #include <boost/asio/write.hpp>
 
 #include "codec/wire/parse.h"
+#include "proxies/peer_acceptor.h"
 
 namespace rlbridge::conformance {
 
@@ -63,7 +64,8 @@ ProbeLink::~ProbeLink() { Close(); }
 
 bool ProbeLink::connected() const { return sockets_ && sockets_->socket.is_open(); }
 
-std::uint16_t ProbeLink::Listen(const std::string& host, std::uint16_t port) {
+std::uint16_t ProbeLink::Listen(const std::string& host, std::uint16_t port, net::AllowList allow) {
+  allow_ = std::move(allow);
   sockets_ = std::make_unique<Sockets>();
   const std::string where = host + ":" + std::to_string(port);
   boost::system::error_code error;
@@ -84,34 +86,29 @@ std::uint16_t ProbeLink::Listen(const std::string& host, std::uint16_t port) {
 }
 
 std::optional<wire::Connect> ProbeLink::Accept(std::chrono::milliseconds timeout, std::string& why) {
-  const auto give_up_at = Clock::now() + timeout;
-  if (!WaitReadable(sockets_->acceptor.native_handle(), give_up_at)) {
-    why = "nothing connected within " + SecondsText(timeout) + " (--accept-timeout)";
+  const std::string listen_address = proxies::EndpointText(sockets_->acceptor.local_endpoint());
+  std::optional<proxies::AcceptedPeer> peer;
+  try {
+    peer = proxies::AcceptHandshakingPeer(sockets_->acceptor, {.listener_name = "rlbridge check on " + listen_address,
+                                                               .allow = allow_,
+                                                               .allow_flag = "--allow NETWORK",
+                                                               .limits = limits_,
+                                                               .give_up_at = Clock::now() + timeout});
+  } catch (const std::runtime_error& error) {
+    why = error.what();
     return std::nullopt;
   }
-  boost::system::error_code error;
-  sockets_->acceptor.accept(sockets_->socket, error);
-  if (error) {
-    why = "accept failed: " + error.message();
+  if (!peer) {
+    why = "nothing connected and sent a handshake within " + SecondsText(timeout) + " (--accept-timeout)";
     return std::nullopt;
   }
   // As the reference core does after its three clients: no second connection to this session.
+  boost::system::error_code error;
   sockets_->acceptor.close(error);
-  sockets_->socket.set_option(tcp::no_delay(true), error);
-  const tcp::endpoint remote = sockets_->socket.remote_endpoint(error);
-  peer_address_ = error ? "an unknown address" : remote.address().to_string() + ":" + std::to_string(remote.port());
-  frames_ = wire::FrameDecoder(limits_);
-  const Received first = Receive(std::chrono::duration_cast<std::chrono::milliseconds>(give_up_at - Clock::now()));
-  if (first.kind != Received::Kind::kFrame) {
-    why = peer_address_ + " connected but sent no handshake frame: " + first.detail;
-    return std::nullopt;
-  }
-  wire::Connect handshake;
-  if (auto parse_error = wire::Parse(first.AsFrame(), limits_, handshake)) {
-    why = peer_address_ + " sent a first frame that is not a handshake: " + parse_error->Describe();
-    return std::nullopt;
-  }
-  return handshake;
+  sockets_->socket = std::move(peer->socket);
+  frames_ = std::move(peer->frames);
+  peer_address_ = std::move(peer->address);
+  return std::move(peer->handshake);
 }
 
 bool ProbeLink::Send(std::span<const std::uint8_t> frame, std::string& why) {

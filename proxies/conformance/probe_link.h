@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "codec/net/allow_list.h"
 #include "codec/wire/frame_decoder.h"
 #include "codec/wire/limits.h"
 #include "codec/wire/messages.h"
@@ -54,11 +55,14 @@ class ProbeLink {
   ProbeLink& operator=(const ProbeLink&) = delete;
 
   // Binds and listens; returns the bound port (the chosen one for port 0). Throws
-  // std::runtime_error saying which address could not be bound.
-  std::uint16_t Listen(const std::string& host, std::uint16_t port);
+  // std::runtime_error saying which address could not be bound. Accept admits only sources in
+  // `allow`.
+  std::uint16_t Listen(const std::string& host, std::uint16_t port,
+                       net::AllowList allow = net::AllowList::LoopbackOnly());
 
-  // Waits for one client and its first frame. nullopt with `why` set when nobody connected in
-  // time, or the client closed or sent bytes that are not a handshake frame. Stops listening.
+  // Waits for the first client whose first frame is a handshake; refused sources and connections
+  // that close or send something else (port probes) are logged and skipped
+  // (proxies/peer_acceptor.h). nullopt with `why` set when none came in time. Stops listening.
   std::optional<wire::Connect> Accept(std::chrono::milliseconds timeout, std::string& why);
 
   // One whole frame. Returns false (with `why`) when the peer has gone.
@@ -83,6 +87,7 @@ class ProbeLink {
   std::optional<std::size_t> ReadSome(std::chrono::steady_clock::time_point give_up_at, std::string& why);
 
   wire::Limits limits_;
+  net::AllowList allow_ = net::AllowList::LoopbackOnly();
   std::unique_ptr<Sockets> sockets_;
   wire::FrameDecoder frames_;
   std::string peer_address_;

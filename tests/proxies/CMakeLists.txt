@@ -31,6 +31,10 @@ rlbridge_add_test(proxies_rlglue_agent_tests
 rlbridge_add_test(proxies_rlglue_environment_tests
   SOURCES rlglue_environment_test.cc
   LIBS rlbridge_proxies rlbridge_reporting rlbridge_client LABELS net)
+# The proxies' listener against port probes and sources outside the allow-list.
+rlbridge_add_test(proxies_rlglue_listener_tests
+  SOURCES rlglue_listener_test.cc
+  LIBS rlbridge_proxies rlbridge_client LABELS net)
 # `rlbridge run` with an rlglue proxy facing the Python peer as a separate process.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 rlbridge_add_test(proxies_rlglue_process_tests

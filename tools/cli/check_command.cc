@@ -8,9 +8,11 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
+#include "codec/net/allow_list.h"
 #include "proxies/conformance/battery.h"
 #include "proxies/conformance/probe_link.h"
 #include "proxies/conformance/report.h"
@@ -21,17 +23,22 @@ namespace {
 
 constexpr int kExitFailed = 1;
 constexpr int kExitBadInput = 2;
-// The checker never listens beyond this machine: it is a test tool, and the reference core's
-// all-interfaces bind (PROTOCOL.md §4) is not something to copy.
-constexpr const char* kHost = "127.0.0.1";
-
 constexpr const char* kCheckFooter = R"(Start the checker, then point the component under test at the printed port, e.g.
   rlbridge check agent --port 4096 &  RLGLUE_PORT=4096 ./my_agent
+--host/--port: the address of the RL-Glue core, as RLGLUE_HOST/RLGLUE_PORT are for the reference programs;
+  the checker plays the core, so it listens there (commands that are clients of a core connect there).
+Who may connect: loopback sources only, unless --allow NETWORK (repeatable) says otherwise; other sources
+  are refused with a log line, and listening beyond loopback (--host 0.0.0.0) needs --allow. A connection
+  that closes or sends no RL-Glue handshake (a port probe) is logged and skipped until --accept-timeout.
 Exit codes: 0 every check passed (or was skipped), 1 a check failed, 2 bad input (e.g. the port is taken).)";
 
 struct CheckFlags {
   std::string role;
+  // The checker is a test tool: it listens on loopback unless told otherwise, rather than copy the
+  // reference core's all-interfaces bind (PROTOCOL.md §4).
+  std::string host = "127.0.0.1";
   std::uint16_t port = 4096;
+  std::vector<std::string> allow;
   double accept_timeout_seconds = 60;
   double reply_timeout_seconds = 10;
   std::string task_spec{conformance::kDefaultAgentTaskSpec};
@@ -53,13 +60,14 @@ int RunCheck(const CheckFlags& flags) {
   std::uint16_t port = 0;
   try {
     if (flags.role == "agent") conformance::ValidateAgentTaskSpec(flags.task_spec);
-    port = link.Listen(kHost, flags.port);
+    net::RequireAllowListForBind("rlbridge check", flags.host, !flags.allow.empty());
+    port = link.Listen(flags.host, flags.port, net::AllowList::FromNetworks(flags.allow));
   } catch (const std::exception& error) {
     std::cerr << "rlbridge check " << flags.role << ": " << error.what() << '\n';
     return kExitBadInput;
   }
   // Tests and scripts read the port from this line, so it is printed and flushed before anything waits.
-  std::fprintf(stderr, "rlbridge check listening on %s:%u for an %s\n", kHost, static_cast<unsigned>(port),
+  std::fprintf(stderr, "rlbridge check listening on %s:%u for an %s\n", flags.host.c_str(), static_cast<unsigned>(port),
                flags.role.c_str());
   std::fflush(stderr);
 
@@ -79,8 +87,12 @@ void AddCheckCommand(CLI::App& root, int& exit_code) {
   command->add_option("role", flags->role, "what to check: agent, environment or experiment")
       ->required()
       ->check(CLI::IsMember({"agent", "environment", "experiment"}));
-  command->add_option("--port", flags->port, "port to listen on, on 127.0.0.1 (0 = a free one, printed)")
+  command->add_option("--host", flags->host, "the core's address, where the checker listens (a local address)")
       ->capture_default_str();
+  command->add_option("--port", flags->port, "the core's port, where the checker listens (0 = a free one, printed)")
+      ->capture_default_str();
+  command->add_option("--allow", flags->allow,
+                      "source network that may connect, repeatable (10.1.0.0/16, 192.168.1.7, ::1); default: loopback only");
   command->add_option("--accept-timeout", flags->accept_timeout_seconds,
                       "seconds to wait for the component to connect and send its handshake")
       ->capture_default_str()
