@@ -2,3 +2,9 @@
 rlbridge_add_test(integration_cli_run_test SOURCES cli_run_test.cc LIBS Threads::Threads LABELS integration)
 target_compile_definitions(integration_cli_run_test PRIVATE RLBRIDGE_BINARY="$<TARGET_FILE:rlbridge>")
 add_dependencies(integration_cli_run_test rlbridge)
+# `rlbridge check`'s listener against port probes and --allow, through tests/check's process helper.
+rlbridge_add_test(integration_check_listener_test
+  SOURCES check_listener_test.cc ${PROJECT_SOURCE_DIR}/tests/check/check_process.cc
+  LIBS nlohmann_json::nlohmann_json Boost::system Threads::Threads LABELS integration)
+target_compile_definitions(integration_check_listener_test PRIVATE RLBRIDGE_BINARY="$<TARGET_FILE:rlbridge>")
+add_dependencies(integration_check_listener_test rlbridge)

@@ -5,6 +5,7 @@
 #include <spdlog/spdlog.h>
 
 #include "tools/cli/command.h"
+#include "tools/cli/stderr_log.h"
 
 namespace rlbridge::cli {
 std::vector<CommandAdder>& Commands() {
@@ -16,6 +17,7 @@ std::vector<CommandAdder>& Commands() {
 int main(int argc, char** argv) {
   // A peer that closes its socket must never kill us with SIGPIPE; writes report EPIPE instead.
   std::signal(SIGPIPE, SIG_IGN);
+  rlbridge::cli::UseStderrLog();
 
   CLI::App app{"rlbridge: RL-Glue 3 codec, core, component servers and native RL platform"};
   app.require_subcommand(1);

@@ -7,10 +7,13 @@
 
 namespace rlbridge::cli {
 
-spdlog::logger& StderrLog() {
-  static spdlog::logger logger("rlbridge", std::make_shared<spdlog::sinks::stderr_sink_mt>());
-  logger.set_level(spdlog::get_level());
-  return logger;
+void UseStderrLog() {
+  auto logger = std::make_shared<spdlog::logger>("", std::make_shared<spdlog::sinks::stderr_sink_mt>());
+  spdlog::set_default_logger(logger);
+  // Through the registry, so loggers registered later (stderr_color_mt) take the same format.
+  spdlog::set_pattern(kLogPattern);
 }
+
+spdlog::logger& StderrLog() { return *spdlog::default_logger_raw(); }
 
 }  // namespace rlbridge::cli
