@@ -4,6 +4,7 @@ add_executable(rlbridge
   cli/main.cc
   cli/decode_command.cc
   cli/list_command.cc
+  cli/output_folder.cc
   cli/parameter_flags.cc
   cli/progress.cc
   cli/run_command.cc

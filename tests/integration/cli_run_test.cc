@@ -10,8 +10,10 @@
 
 #include <chrono>
 #include <csignal>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -93,7 +95,7 @@ class CliRunTest : public ::testing::Test {
 
   // Starts an unlimited run, waits until its report has a row, sends `signal_number`.
   Finished InterruptOnceARowIsWritten(int signal_number) {
-    const pid_t pid = Start({"run", "--env", "grid", "--agent", "q-learning", "--episodes", "0", "--report",
+    const pid_t pid = Start({"run", "--env", "grid", "--agent", "q-learning", "--episodes", "0", "--out", ".", "--report",
                              "file=long.csv,every=episode,columns=episode;episode_length;episode_return;agent.td:mean"});
     // Readiness, not a delay: poll until the header and one row are on disk (the run never ends
     // by itself), failing if the process exits first.
@@ -121,8 +123,9 @@ class CliRunTest : public ::testing::Test {
   std::filesystem::path directory_;
 };
 
-const std::vector<std::string> kGridQLearning{"run", "--env", "grid", "--agent", "q-learning", "--episodes", "20",
-                                              "--seed", "3"};
+// `--out .`: the reports land in the folder the test names (the default is a fresh runs/ folder).
+const std::vector<std::string> kGridQLearning{"run",      "--env",  "grid", "--agent", "q-learning", "--episodes",
+                                              "20",       "--seed", "3",    "--out",   "."};
 
 std::vector<std::string> With(std::vector<std::string> args, const std::vector<std::string>& more) {
   args.insert(args.end(), more.begin(), more.end());
@@ -179,11 +182,13 @@ TEST_F(CliRunTest, ConfigFileIsReadAndFlagsOverrideIt) {
     "env": "grid", "agent": {"name": "q-learning", "epsilon": 0.2},
     "experiment": {"episodes": 7, "seed": 3}, "reports": ["file=from-config.csv"]})";
   const std::string config = (directory_ / "setting.json").string();
-  ASSERT_EQ(Run({"run", "--config", config}, "file").exit_code, 0);
+  ASSERT_EQ(Run({"run", "--config", config, "--out", "."}, "file").exit_code, 0);
   EXPECT_EQ(Lines(File("file/from-config.csv")).size(), 8u);
 
-  ASSERT_EQ(Run({"run", "--config", config, "--episodes", "4", "--agent.epsilon", "0.3"}, "overridden").exit_code, 0);
-  ASSERT_EQ(Run({"run", "--env", "grid", "--agent", "q-learning", "--episodes", "4", "--seed", "3",
+  ASSERT_EQ(Run({"run", "--config", config, "--episodes", "4", "--agent.epsilon", "0.3", "--out", "."}, "overridden")
+                .exit_code,
+            0);
+  ASSERT_EQ(Run({"run", "--env", "grid", "--agent", "q-learning", "--episodes", "4", "--seed", "3", "--out", ".",
                  "--agent.epsilon", "0.3", "--report", "file=from-config.csv"},
                 "flags")
                 .exit_code,
@@ -267,6 +272,81 @@ TEST_F(CliRunTest, RunHelpDocumentsTheReportGrammarAndTheConfigSchema) {
   EXPECT_THAT(out, HasSubstr("TRIGGER  := episode | N-episodes | step | N-steps | experiment"));
   EXPECT_THAT(out, HasSubstr("ACCUMULATOR := current (default) | mean | sum | min | max | count"));
   EXPECT_THAT(out, HasSubstr("Config file (--config FILE, JSON"));
+}
+
+
+// ---- Output folders: no run loses an earlier run's reports.
+
+const std::vector<std::string> kShortRandomRun{"run", "--env", "grid", "--agent", "random", "--episodes", "3"};
+
+std::vector<std::filesystem::path> Folders(const std::filesystem::path& parent) {
+  std::vector<std::filesystem::path> folders;
+  if (!std::filesystem::exists(parent)) return folders;
+  for (const auto& entry : std::filesystem::directory_iterator(parent)) folders.push_back(entry.path());
+  std::sort(folders.begin(), folders.end());
+  return folders;
+}
+
+TEST_F(CliRunTest, EachRunWritesIntoAFreshNamedFolderPrintedAtStart) {
+  const Finished first = Run(kShortRandomRun);
+  ASSERT_EQ(first.exit_code, 0) << first.stderr_text;
+  const Finished second = Run(kShortRandomRun);
+  ASSERT_EQ(second.exit_code, 0) << second.stderr_text;
+
+  const auto folders = Folders(directory_ / "runs");
+  ASSERT_EQ(folders.size(), 2u) << "two runs, two folders";
+  const std::regex name(R"(grid-random-\d{8}-\d{6}(-\d+)?)");
+  for (const auto& folder : folders) {
+    EXPECT_TRUE(std::regex_match(folder.filename().string(), name)) << folder;
+    EXPECT_EQ(Lines(ReadAll(folder / "episodes.csv")).size(), 4u) << folder;
+  }
+  EXPECT_THAT(first.stderr_text, HasSubstr("writing reports to runs/grid-random-"));
+  EXPECT_FALSE(std::filesystem::exists(directory_ / "episodes.csv")) << "nothing in the current folder";
+}
+
+TEST_F(CliRunTest, AnExistingReportIsKeptAndTheRunRefusedNamingTheFileAndTheFlag) {
+  ASSERT_EQ(Run(With(kGridQLearning, {"--report", "file=r.csv"})).exit_code, 0);
+  const std::string before = File("r.csv");
+  const Finished again = Run(With(kGridQLearning, {"--seed", "9", "--report", "file=r.csv"}));
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_THAT(again.stderr_text, HasSubstr("r.csv already exists"));
+  EXPECT_THAT(again.stderr_text, HasSubstr("--overwrite"));
+  EXPECT_EQ(File("r.csv"), before);
+
+  const Finished overwritten = Run(With(kGridQLearning, {"--seed", "9", "--report", "file=r.csv", "--overwrite"}));
+  ASSERT_EQ(overwritten.exit_code, 0) << overwritten.stderr_text;
+  EXPECT_NE(File("r.csv"), before) << "--overwrite replaces it";
+}
+
+TEST_F(CliRunTest, APerRunFileOfASeriesCountsAsAnExistingReport) {
+  std::ofstream(directory_ / "r-2.csv") << "kept\n";
+  const Finished finished = Run(With(kGridQLearning, {"--runs", "3", "--report", "file=r.csv"}));
+  EXPECT_EQ(finished.exit_code, 2);
+  EXPECT_THAT(finished.stderr_text, HasSubstr("r-2.csv already exists"));
+  EXPECT_EQ(File("r-2.csv"), "kept\n");
+  EXPECT_FALSE(std::filesystem::exists(directory_ / "r-1.csv")) << "refused before any run";
+}
+
+TEST_F(CliRunTest, OutPutsRelativeReportsInsideTheFolderAndBadInputLeavesNoFolder) {
+  ASSERT_EQ(Run(With(kShortRandomRun, {"--out", "results/a", "--report", "file=x.csv"})).exit_code, 0);
+  EXPECT_EQ(Lines(File("results/a/x.csv")).size(), 4u);
+  EXPECT_EQ(Run(With(kShortRandomRun, {"--agent.nothing", "1"})).exit_code, 2);
+  EXPECT_TRUE(Folders(directory_ / "runs").empty()) << "a refused run makes no folder";
+}
+
+TEST_F(CliRunTest, EveryLogLineOfEveryCommandHasOnePrefixFormat) {
+  const Finished run = Run(kShortRandomRun);
+  const Finished serve = Run({"serve-agent", "random", "--port", "1", "--connect-timeout", "0.2"});
+  const std::regex prefix(R"(\[\d{4}-\d\d-\d\d \d\d:\d\d:\d\d\.\d{3}\] \[(trace|debug|info|warning|error|critical)\] .*)");
+  std::size_t log_lines = 0;
+  for (const std::string& text : {run.stderr_text, serve.stderr_text}) {
+    for (const std::string& line : Lines(text)) {
+      if (!line.starts_with("[")) continue;  // a command's own one-line error, "rlbridge serve-agent: ..."
+      ++log_lines;
+      EXPECT_TRUE(std::regex_match(line, prefix)) << line;
+    }
+  }
+  EXPECT_GE(log_lines, 3u);
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include "core/reporting/report_spec.h"
 #include "core/runs/run_series.h"
 #include "tools/cli/command.h"
+#include "tools/cli/output_folder.h"
 #include "tools/cli/parameter_flags.h"
 #include "tools/cli/progress.h"
 #include "tools/cli/stderr_log.h"
@@ -29,6 +30,10 @@ constexpr int kExitRunFailed = 1;
 constexpr const char* kRunFooter = R"(Parameters: --agent.NAME VALUE, --env.NAME VALUE, --experiment.NAME VALUE (or NAME=VALUE),
   or --param PATH=VALUE; `rlbridge list` shows every parameter with its default and bounds.
   --episodes, --max-steps and --total-steps set experiment.episodes, .steps_per_episode, .total_steps.
+
+Output: every run writes into a fresh folder runs/ENV-AGENT-YYYYmmdd-HHMMSS/ (printed at start), or into
+  --out DIR; relative report files go inside it. A report file that already exists is never replaced:
+  the run stops before it starts, naming the file, unless --overwrite.
 
 Reports (--report, repeatable; default: file=episodes.csv,every=episode,columns=episode;episode_length;episode_return):
   spec     := item ("," item)*               file=PATH is required, the rest optional
@@ -64,6 +69,7 @@ struct RunFlags {
   std::optional<int> runs;
   std::vector<std::string> reports;
   std::vector<std::string> parameters;
+  OutputFlags output;
 };
 
 // The flags as settings, in the order they override each other: the shorthands, then --param, then
@@ -119,17 +125,21 @@ std::string Joined(const std::vector<std::filesystem::path>& files) {
 int Run(const RunFlags& flags, const CLI::App& command) {
   std::optional<RunSeries> series;
   std::optional<ProgressDisplay> progress;
+  std::optional<OutputFolder> folder;
   try {
     RunSettings settings = SettingsFromFlags(flags, command);
     if (!flags.config_file.empty()) settings = Overlay(ReadRunSettingsFile(flags.config_file), settings);
     SeriesPlan plan = PlanFrom(settings);
+    folder = OutputFolder::Prepare(flags.output, plan.environment + "-" + plan.agent, plan.reports, plan.runs);
     progress.emplace(plan.runs);
     series.emplace(std::move(plan),
                    [&](int, const ExperimentRunner& experiment) { return progress->ObserverFor(experiment); });
-  } catch (const std::exception& e) {  // unknown names, bad parameters, report specs, config files
+  } catch (const std::exception& e) {  // unknown names, bad parameters, report specs, config files, clashes
+    if (folder) folder->DiscardIfUnused();
     std::cerr << "rlbridge run: " << e.what() << "\n";
     return kExitBadInput;
   }
+  StderrLog().info("rlbridge run: writing reports to {}/", folder->path().string());
 
   InstallStopSignalHandlers();
   SeriesOutcome outcome;
@@ -170,6 +180,7 @@ void AddRunCommand(CLI::App& root, int& exit_code) {
   command->add_option("--report", flags->reports, "report spec, repeatable (grammar below)");
   command->add_option("--config", flags->config_file, "JSON config file (schema below); flags override it");
   command->add_option("--param", flags->parameters, "parameter PATH=VALUE, repeatable (agent.epsilon=0.2)");
+  AddOutputFlags(*command, flags->output);
   // A flag given twice takes its last value, so a command line can be extended to override itself.
   for (CLI::Option* option : command->get_options())
     if (option->get_name() != "--report" && option->get_name() != "--param")

@@ -25,6 +25,9 @@ void InstallStopSignalHandlers() {
   struct sigaction action {};
   action.sa_handler = OnStopSignal;
   sigemptyset(&action.sa_mask);
+  // A blocking socket read (an experiment waiting for RL_episode's reply) resumes instead of
+  // failing with EINTR; the stop is acted on once that reply is in, between episodes or steps.
+  action.sa_flags = SA_RESTART;
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
 }
