@@ -8,3 +8,7 @@ rlbridge_add_test(integration_check_listener_test
   LIBS nlohmann_json::nlohmann_json Boost::system Threads::Threads LABELS integration)
 target_compile_definitions(integration_check_listener_test PRIVATE RLBRIDGE_BINARY="$<TARGET_FILE:rlbridge>")
 add_dependencies(integration_check_listener_test rlbridge)
+# `rlbridge experiment` against a real core with served components: signals and output folders.
+rlbridge_add_test(integration_experiment_process_test
+  SOURCES experiment_process_test.cc LIBS rlbridge_net_test_support LABELS integration)
+add_dependencies(integration_experiment_process_test rlbridge)
