@@ -146,9 +146,9 @@ void RemotePeer::Accept() {
   if (!peer) {
     Close();
     throw std::runtime_error(proxy_name_ + ": no remote RL-Glue " + RoleText() + " connected to " + listen_address +
-                             " and sent its handshake within " + Seconds(*options_.accept_timeout) +
-                             " (accept_timeout); start the " + RoleText() + " program with RLGLUE_PORT=" +
-                             std::to_string(bound_port_) + " or raise accept_timeout (0 = wait forever)");
+                             " within " + Seconds(*options_.accept_timeout) + " (accept_timeout); start the " +
+                             RoleText() + " program with RLGLUE_PORT=" + std::to_string(bound_port_) +
+                             " or raise accept_timeout (0 = wait forever)");
   }
   // One remote per connection: a second client gets "connection refused" instead of a silent wait.
   boost::system::error_code error;
@@ -272,7 +272,11 @@ ListenParameters::ListenParameters(Parametrized* owner)
       accept_timeout_(owner, "accept_timeout", 60, {0, {}},
                       "seconds to wait for the remote to connect; 0 = forever", Changeable::kBeforeStart),
       reply_timeout_(owner, "reply_timeout", 0, {0, {}},
-                     "seconds each reply of the remote may take; 0 = no limit", Changeable::kBeforeStart) {}
+                     "seconds each reply of the remote may take; 0 = no limit", Changeable::kBeforeStart),
+      seed_remote_(owner, "seed_remote", false,
+                   "send the remote 'rlbridge/1 hello' and, if it honours seed (rlbridge serve-agent/serve-env), "
+                   "a seed from this component's stream; off: stock programs get no control messages",
+                   Changeable::kBeforeStart) {}
 
 PeerOptions ListenParameters::Options() const {
   auto milliseconds = [](double seconds) -> std::optional<std::chrono::milliseconds> {

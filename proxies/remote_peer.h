@@ -129,12 +129,15 @@ class RemotePeer {
 
 // The proxy parameters, declared on the component that owns them:
 //   host, port (0 = ephemeral), allow (source networks, comma-separated; empty = loopback only),
-//   accept_timeout (s, 0 = forever), reply_timeout (s, 0 = no limit).
+//   accept_timeout (s, 0 = forever), reply_timeout (s, 0 = no limit), seed_remote (send the remote
+//   `rlbridge/1 hello` at connection and seed it if it can be seeded; off by default, so a stock
+//   program gets only the messages it asked for).
 // They take effect at the next connection, hence Changeable::kBeforeStart.
 class ListenParameters {
  public:
   explicit ListenParameters(Parametrized* owner);
   PeerOptions Options() const;
+  bool SeedRemote() const { return seed_remote_; }
 
  private:
   Parameter<std::string> host_;
@@ -142,6 +145,7 @@ class ListenParameters {
   Parameter<std::string> allow_;
   Parameter<double> accept_timeout_;
   Parameter<double> reply_timeout_;
+  Parameter<bool> seed_remote_;
 };
 
 // A 64-bit seed for the remote's `rlbridge/1 seed N`, drawn from the proxy's own stream, so one

@@ -67,13 +67,27 @@ void RLGlueAgent<S, A>::Connect() {
   peer_.Listen(listen_.Options());
   peer_.Accept();
   frozen_ = false;
+  hello_sent_ = false;
+  hello_reply_.clear();
+  capabilities_.reset();
+  if (!listen_.SeedRemote()) {
+    spdlog::info("{}: connected", peer_.who());
+    return;
+  }
+  Hello();
+  // Before kAgentInit, so whatever the remote draws while it initialises is reproducible too.
+  if (Honours(ControlVerb::kSeed) && this->BoundRng() != nullptr)
+    SendControl(ControlVerb::kSeed, DrawSeed(*this->BoundRng()));
+}
+
+template <class S, class A>
+void RLGlueAgent<S, A>::Hello() {
+  if (hello_sent_) return;
+  hello_sent_ = true;
   hello_reply_ = ExchangeMessage(FormatControlCommand({.verb = ControlVerb::kHello}));
   capabilities_ = ParseHelloReply(hello_reply_);
   spdlog::info("{}: connected; it answered '{}' to hello: {}", peer_.who(), hello_reply_,
                capabilities_ ? "an rlbridge peer" : "a stock RL-Glue agent (no presentation, no seeding)");
-  // Before kAgentInit, so whatever the remote draws while it initialises is reproducible too.
-  if (Honours(ControlVerb::kSeed) && this->BoundRng() != nullptr)
-    SendControl(ControlVerb::kSeed, DrawSeed(*this->BoundRng()));
 }
 
 template <class S, class A>
@@ -183,6 +197,7 @@ const Action<A>& RLGlueAgent<S, A>::GetActionWhenNotLearning(const State<S>& sta
   if (!peer_.connected())
     throw std::runtime_error(std::string(kProxyName) + ": policy presentation asked for an action, but no remote "
                              "agent is connected (it connects when the experiment starts); start the run first");
+  Hello();
   if (!SupportsPresentation())
     throw std::runtime_error("the " + peer_.who() + " does not support policy presentation (it answered " +
                              Quote(hello_reply_) + " to '" + FormatControlCommand({.verb = ControlVerb::kHello}) +

@@ -6,9 +6,11 @@
 //   rlbridge run --env grid --agent rlglue --agent.port 0
 //
 // Calls and the messages they cause:
-//   ExperimentStarted(d)      accept the remote if not connected; kAgentMessage "rlbridge/1 hello";
-//                             if it answers with capabilities, "rlbridge/1 seed N" (N from this
-//                             component's stream); then kAgentInit with d as a Task Spec 3.0
+//   ExperimentStarted(d)      accept the remote if not connected; with seed_remote, kAgentMessage
+//                             "rlbridge/1 hello" and, if it answers with the seed capability,
+//                             "rlbridge/1 seed N" (N from this component's stream); then kAgentInit
+//                             with d as a Task Spec 3.0. A stock remote gets no control message it
+//                             did not ask for.
 //   first action of episode   kAgentStart(observation) -> action
 //   later actions             kAgentStep(reward of the previous step, observation) -> action
 //   Learn(terminal sample)    kAgentEnd(reward); a non-terminal sample only stores its reward
@@ -17,7 +19,8 @@
 //                             episode simply begins with kAgentStart
 //   ExperimentEnded           kAgentCleanup, then kRLTerm (its answer read and ignored), close
 //
-// Policy presentation (GetActionWhenNotLearning) needs a remote that answered hello with
+// Policy presentation (GetActionWhenNotLearning) sends hello at its first request (if not sent yet)
+// and needs a remote that answered it with
 // freeze-learning and unfreeze-learning (an rlbridge-served agent): the proxy sends
 // freeze-learning, then asks each presentation state with kAgentStart (while frozen the remote
 // records nothing, so no reward is made up for it), and unfreeze-learning before the next learning
@@ -70,6 +73,8 @@ class RLGlueAgent final : public Agent<S, A> {
   enum class Phase { kAwaitingStart, kInEpisode };
 
   void Connect();
+  // Sends `rlbridge/1 hello` once per connection, when a feature needs the answer.
+  void Hello();
   const std::string& ExchangeMessage(const std::string& text);
   bool Honours(ControlVerb verb) const;
   void SendControl(ControlVerb verb, std::uint64_t seed = 0);
@@ -90,6 +95,7 @@ class RLGlueAgent final : public Agent<S, A> {
   Phase phase_ = Phase::kAwaitingStart;
   double pending_reward_ = 0;
   bool frozen_ = false;
+  bool hello_sent_ = false;
   std::string hello_reply_;
   std::optional<std::vector<ControlVerb>> capabilities_;
 };

@@ -50,17 +50,22 @@ void RLGlueEnvironment<S, A>::Connect() const {
   chars_noted_ = false;
   description_.reset();
 
-  const std::string hello_reply = ExchangeMessage(FormatControlCommand({.verb = ControlVerb::kHello}));
-  const auto capabilities = ParseHelloReply(hello_reply);
-  spdlog::info("{}: connected; it answered '{}' to hello: {}", peer_.who(), hello_reply,
-               capabilities ? "an rlbridge peer" : "a stock RL-Glue environment (no seeding)");
-  // Before kEnvInit, so whatever the remote draws while it initialises is reproducible too.
-  if (Lists(capabilities, ControlVerb::kSeed) && this->BoundRng() != nullptr) {
-    const std::string command = FormatControlCommand({.verb = ControlVerb::kSeed, .seed = DrawSeed(*this->BoundRng())});
-    const std::string& reply = ExchangeMessage(command);
-    if (!IsControlOkReply(reply))
-      peer_.Fail("answered '" + reply + "' to '" + command + "' although its hello reply '" + hello_reply +
-                 "' lists seed");
+  if (listen_.SeedRemote()) {
+    const std::string hello_reply = ExchangeMessage(FormatControlCommand({.verb = ControlVerb::kHello}));
+    const auto capabilities = ParseHelloReply(hello_reply);
+    spdlog::info("{}: connected; it answered '{}' to hello: {}", peer_.who(), hello_reply,
+                 capabilities ? "an rlbridge peer" : "a stock RL-Glue environment (no seeding)");
+    // Before kEnvInit, so whatever the remote draws while it initialises is reproducible too.
+    if (Lists(capabilities, ControlVerb::kSeed) && this->BoundRng() != nullptr) {
+      const std::string command =
+          FormatControlCommand({.verb = ControlVerb::kSeed, .seed = DrawSeed(*this->BoundRng())});
+      const std::string& reply = ExchangeMessage(command);
+      if (!IsControlOkReply(reply))
+        peer_.Fail("answered '" + reply + "' to '" + command + "' although its hello reply '" + hello_reply +
+                   "' lists seed");
+    }
+  } else {
+    spdlog::info("{}: connected", peer_.who());
   }
 
   peer_.Send(encoder_.EncodeEmpty(wire::Code::kEnvInit), wire::Code::kEnvInit);

@@ -6,9 +6,9 @@
 //   rlbridge run --env rlglue --env.port 0 --agent q-learning
 //
 // Calls and the messages they cause:
-//   Description(), first use  accept the remote; kEnvMessage "rlbridge/1 hello" and, if it answers
-//                             with the seed capability, "rlbridge/1 seed N" (N from this
-//                             component's stream); kEnvInit -> its Task Spec 3.0, mapped into the
+//   Description(), first use  accept the remote; with seed_remote, kEnvMessage "rlbridge/1 hello"
+//                             and, if it answers with the seed capability, "rlbridge/1 seed N" (N
+//                             from this component's stream); kEnvInit -> its Task Spec 3.0, mapped into the
 //                             description (a spec of another problem type, or not 3.0, is an error)
 //   StartEpisode              kEnvStart -> observation
 //   PerformAction(a)          kEnvStep(a) -> terminal, reward, observation (terminal when the flag

@@ -75,7 +75,8 @@ TYPED_TEST(RLGlueAgentTypedTest, DrivesTheRemoteThroughWholeEpisodesWithItsOwnDa
 
   ASSERT_EQ(result.outcome, RunResult::Outcome::kCompleted) << result.error;
   EXPECT_EQ(remote.failure(), "");
-  EXPECT_THAT(lines, ElementsAre("message rlbridge/1 hello", "init",                                 //
+  // A stock remote (the default) gets no control message: only what RL-Glue itself sends.
+  EXPECT_THAT(lines, ElementsAre("init",                                                             //
                                  "start 0", "step -1 1", "step -1 2", "end -1",                    //
                                  "start 0", "step -1 1", "step -1 2", "end -1", "cleanup", "term"));
   // The task spec carries the description in the remote's own types.
@@ -102,7 +103,7 @@ TEST(RLGlueAgentTest, CutOffEpisodeSendsNoEndAndTheNextBeginsWithAgentStart) {
   remote.Join();
 
   ASSERT_EQ(result.outcome, RunResult::Outcome::kCompleted) << result.error;
-  EXPECT_THAT(lines, ElementsAre("message rlbridge/1 hello", "init", "start 0", "step -1 1", "start 0", "step -1 1",
+  EXPECT_THAT(lines, ElementsAre("init", "start 0", "step -1 1", "start 0", "step -1 1",
                                  "cleanup", "term"));
 }
 
@@ -110,8 +111,6 @@ TEST(RLGlueAgentTest, ReplyWithAnotherCodeEndsTheRunNamingTheRemoteAndBothCodes)
   std::uint16_t port = 0;
   auto experiment = CorridorExperiment<int, int>(ListeningProxy<int, int>(port), 3, {{"experiment.episodes", "1"}});
   ScriptedAgent remote(port, wire::Role::kAgent, [](ScriptedAgent& r) {
-    r.Expect<wire::AgentMessage>();
-    r.Reply(r.encoder().EncodeString(wire::Code::kAgentMessage, ""));
     r.Expect<wire::AgentInit>();
     r.Reply(r.encoder().EncodeEmpty(wire::Code::kAgentInit));
     r.Expect<wire::AgentStart>();
@@ -131,8 +130,6 @@ void ExpectActionRefused(const wire::AbstractType& action, const std::string& ex
   std::uint16_t port = 0;
   auto experiment = CorridorExperiment<int, int>(ListeningProxy<int, int>(port), 3, {{"experiment.episodes", "1"}});
   ScriptedAgent remote(port, wire::Role::kAgent, [&](ScriptedAgent& r) {
-    r.Expect<wire::AgentMessage>();
-    r.Reply(r.encoder().EncodeString(wire::Code::kAgentMessage, ""));
     r.Expect<wire::AgentInit>();
     r.Reply(r.encoder().EncodeEmpty(wire::Code::kAgentInit));
     r.Expect<wire::AgentStart>();
@@ -204,8 +201,8 @@ TEST(RLGlueAgentTest, PresentationWithAStockRemoteThrowsNamingItsHelloAnswer) {
   EXPECT_THAT(result.error, HasSubstr("the remote agent at 127.0.0.1:"));
   EXPECT_THAT(result.error, HasSubstr("does not support policy presentation (it answered '' to 'rlbridge/1 hello'); "
                                       "run without presentation"));
-  // The failed presentation still lets the session end properly.
-  EXPECT_THAT(lines, ElementsAre("message rlbridge/1 hello", "init", "start 0", "cleanup", "term"));
+  // Hello only when presentation needs its answer; the failed presentation still ends the session properly.
+  EXPECT_THAT(lines, ElementsAre("init", "start 0", "message rlbridge/1 hello", "cleanup", "term"));
 }
 
 TEST(RLGlueAgentTest, PresentationWithAnRlbridgeRemoteFreezesAsksEachStateAndUnfreezesBeforeLearning) {
@@ -225,15 +222,16 @@ TEST(RLGlueAgentTest, PresentationWithAnRlbridgeRemoteFreezesAsksEachStateAndUnf
   ASSERT_EQ(result.outcome, RunResult::Outcome::kCompleted) << result.error;
   EXPECT_EQ(remote.failure(), "");
   // Learning step 1, presentation at 0; learning step 2 (terminal), presentation at 1.
-  EXPECT_THAT(lines, ElementsAre("message rlbridge/1 hello", "init", "start 0",                         //
+  EXPECT_THAT(lines, ElementsAre("init", "start 0", "message rlbridge/1 hello",                         //
                                  "message rlbridge/1 freeze-learning", "start 0",                      //
                                  "message rlbridge/1 unfreeze-learning", "step -1 1", "end -1",        //
                                  "message rlbridge/1 freeze-learning", "start 1", "cleanup", "term"));
 }
 
-TEST(RLGlueAgentTest, SeedsAnRlbridgeRemoteFromItsOwnStreamBeforeInit) {
+TEST(RLGlueAgentTest, WithSeedRemoteSeedsAnRlbridgeRemoteFromItsOwnStreamBeforeInit) {
   std::uint16_t port = 0;
-  auto experiment = CorridorExperiment<int, int>(ListeningProxy<int, int>(port), 1, {{"experiment.episodes", "1"}});
+  auto experiment = CorridorExperiment<int, int>(ListeningProxy<int, int>(port), 1,
+                                                 {{"experiment.episodes", "1"}, {"agent.seed_remote", "true"}});
   std::vector<std::string> lines;
   std::string task_spec;
   const AgentScriptOptions options{.control = ControlAnswers{.rlbridge_peer = true, .capabilities = "seed"}};

@@ -114,7 +114,7 @@ TYPED_TEST(RLGlueEnvironmentTypedTest, RunsWholeEpisodesOnTheRemoteInItsOwnDataT
 
   ASSERT_EQ(result.outcome, RunResult::Outcome::kCompleted) << result.error;
   EXPECT_EQ(remote.failure(), "");
-  EXPECT_THAT(lines, ElementsAre("message rlbridge/1 hello", "init",                  //
+  EXPECT_THAT(lines, ElementsAre("init",                                               //
                                  "start", "step 1", "step 1", "step 1",             //
                                  "start", "step 1", "step 1", "step 1", "cleanup", "term"));
   const auto& description = rig.agent->seen_description;
@@ -148,7 +148,7 @@ void ExpectTaskSpecRefused(const std::string& task_spec, const std::string& expe
   ASSERT_EQ(result.outcome, RunResult::Outcome::kFailed);
   EXPECT_THAT(result.error, HasSubstr("remote environment at 127.0.0.1:"));
   EXPECT_THAT(result.error, HasSubstr(expected));
-  EXPECT_THAT(lines, ElementsAre("message rlbridge/1 hello", "init"));
+  EXPECT_THAT(lines, ElementsAre("init"));
 }
 
 TEST(RLGlueEnvironmentTest, TaskSpecOfAnotherProblemTypeSaysWhatItGotAndWhatWasNeeded) {
@@ -190,8 +190,6 @@ TEST(RLGlueEnvironmentTest, ReplyWithAnotherCodeEndsTheRunNamingTheRemoteAndBoth
   Rig<int, int> rig = WalkerExperiment<int, int>(ListeningProxy<int, int>(port), {{"experiment.episodes", "1"}});
   const std::string task_spec = CorridorTaskSpec<int, int>();
   ScriptedEnvironment remote(port, wire::Role::kEnvironment, [&](ScriptedEnvironment& r) {
-    r.Expect<wire::EnvMessage>();
-    r.Reply(r.encoder().EncodeString(wire::Code::kEnvMessage, ""));
     r.Expect<wire::EnvInit>();
     r.Reply(r.encoder().EncodeString(wire::Code::kEnvInit, task_spec));
     r.Expect<wire::EnvStart>();
@@ -241,8 +239,6 @@ TEST(RLGlueEnvironmentTest, OnlyTerminalFlagOneEndsTheEpisode) {
   Rig<int, int> rig = WalkerExperiment<int, int>(ListeningProxy<int, int>(port), {{"experiment.episodes", "1"}});
   const std::string task_spec = CorridorTaskSpec<int, int>();
   ScriptedEnvironment remote(port, wire::Role::kEnvironment, [&](ScriptedEnvironment& r) {
-    r.Expect<wire::EnvMessage>();
-    r.Reply(r.encoder().EncodeString(wire::Code::kEnvMessage, ""));
     r.Expect<wire::EnvInit>();
     r.Reply(r.encoder().EncodeString(wire::Code::kEnvInit, task_spec));
     r.Expect<wire::EnvStart>();
@@ -267,9 +263,10 @@ TEST(RLGlueEnvironmentTest, OnlyTerminalFlagOneEndsTheEpisode) {
   EXPECT_THAT(rig.agent->rewards, ElementsAre(-1, 0));
 }
 
-TEST(RLGlueEnvironmentTest, SeedsAnRlbridgeRemoteFromItsOwnStreamBeforeInit) {
+TEST(RLGlueEnvironmentTest, WithSeedRemoteSeedsAnRlbridgeRemoteFromItsOwnStreamBeforeInit) {
   std::uint16_t port = 0;
-  Rig<int, int> rig = WalkerExperiment<int, int>(ListeningProxy<int, int>(port), {{"experiment.episodes", "1"}});
+  Rig<int, int> rig = WalkerExperiment<int, int>(ListeningProxy<int, int>(port),
+                                                 {{"experiment.episodes", "1"}, {"environment.seed_remote", "true"}});
   std::vector<std::string> lines;
   EnvironmentScriptOptions script = CorridorScript<int, int>();
   script.length = 1;
