@@ -1,5 +1,6 @@
 #include "proxies/served_component.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "core/parameter.h"
@@ -14,7 +15,7 @@ std::vector<ProblemType> RegisteredProblemTypes(ComponentKind kind, std::string_
   const auto all = kind == ComponentKind::kAgent ? Registry::Instance().Agents() : Registry::Instance().Environments();
   std::vector<std::string> names;
   for (const ComponentInfo& info : all)
-    if (names.empty() || names.back() != info.name) names.push_back(info.name);
+    if (std::find(names.begin(), names.end(), info.name) == names.end()) names.push_back(info.name);  // each once
   std::string message = std::string("no ") + (kind == ComponentKind::kAgent ? "agent" : "environment") + " named '" +
                         std::string(name) + "'";
   if (auto closest = ClosestName(name, names)) message += "; did you mean '" + *closest + "'?";

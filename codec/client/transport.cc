@@ -64,6 +64,8 @@ Transport Transport::Connect(const ConnectionOptions& options, wire::Role role) 
   using Clock = std::chrono::steady_clock;
   const auto give_up_at = Clock::now() + options.max_connect_wait;
   auto delay = options.first_retry_delay;
+  constexpr int kRetryReportEvery = 16;  // at the 1 s retry ceiling, a line every 16 s
+  int attempt = 0;
   for (;;) {
     const boost::system::error_code error = TryConnect(socket, transport.socket_->io, options);
     if (!error) break;
@@ -72,10 +74,15 @@ Transport Transport::Connect(const ConnectionOptions& options, wire::Role role) 
       throw ClientError(ErrorKind::kConnectFailed,
                         transport.description_ + ": no RL-Glue core accepted a connection within " +
                             std::to_string(options.max_connect_wait.count()) + " ms (last error: " +
-                            error.message() + "); is `rlbridge core` running on that port?");
+                            error.message() + "); is an RL-Glue core (rl_glue or `rlbridge core`) listening there?");
     }
-    spdlog::info("{}: waiting for the RL-Glue core ({}); retrying in {} ms", transport.description_, error.message(),
-                 delay.count());
+    // The first retry and then one every kRetryReportEvery say that we are waiting; the others are
+    // debug lines, so a client started before its core does not fill the log.
+    const bool report = attempt % kRetryReportEvery == 0;
+    spdlog::log(report ? spdlog::level::info : spdlog::level::debug,
+                "{}: waiting for the RL-Glue core ({}); retrying in {} ms{}", transport.description_,
+                error.message(), delay.count(), report && attempt > 0 ? " (still waiting)" : "");
+    ++attempt;
     std::this_thread::sleep_for(delay);
     delay = std::min(delay * 2, options.max_retry_delay);
   }

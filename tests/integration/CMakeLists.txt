@@ -12,3 +12,7 @@ add_dependencies(integration_check_listener_test rlbridge)
 rlbridge_add_test(integration_experiment_process_test
   SOURCES experiment_process_test.cc LIBS rlbridge_net_test_support LABELS integration)
 add_dependencies(integration_experiment_process_test rlbridge)
+# The progress display of `rlbridge run` on a test clock.
+rlbridge_add_test(integration_progress_test
+  SOURCES progress_test.cc ${PROJECT_SOURCE_DIR}/tools/cli/progress.cc ${PROJECT_SOURCE_DIR}/tools/cli/stderr_log.cc
+  LIBS rlbridge_core spdlog::spdlog LABELS unit)

@@ -10,8 +10,11 @@
 namespace rlbridge::cli {
 
 void AddConnectionFlags(CLI::App& command, ConnectionFlags& flags) {
-  command.add_option("--host", flags.host, "core host (default: RLGLUE_HOST, else 127.0.0.1)");
-  command.add_option("--port", flags.port, "core port (default: RLGLUE_PORT, else 4096)")->check(CLI::Range(1, 65535));
+  command.add_option("--host", flags.host,
+                     "the RL-Glue core's address, which this client connects to (default: RLGLUE_HOST, else 127.0.0.1)");
+  command.add_option("--port", flags.port,
+                     "the RL-Glue core's port, which this client connects to (default: RLGLUE_PORT, else 4096)")
+      ->check(CLI::Range(1, 65535));
   command.add_option("--session", flags.session,
                      "session name sent in the handshake, so an rlbridge core groups this experiment's clients");
   command.add_option("--connect-timeout", flags.connect_timeout_seconds,

@@ -1,5 +1,7 @@
 // --host, --port and --session for the commands that connect to an RL-Glue core as a client
-// (serve-agent, serve-env, experiment). Defaults come from RLGLUE_HOST / RLGLUE_PORT, as for the
+// (serve-agent, serve-env, experiment). In every command --host/--port are the address of the
+// RL-Glue core, as RLGLUE_HOST/RLGLUE_PORT are for the reference programs: `core`, `check` and the
+// rlglue proxies (--agent.port, --env.port) play the core and listen there; clients connect there. Defaults come from RLGLUE_HOST / RLGLUE_PORT, as for the
 // reference codecs, else 127.0.0.1:4096 (PROTOCOL.md §4).
 #pragma once
 

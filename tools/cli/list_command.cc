@@ -63,9 +63,16 @@ void PrintExperiment() {
     if (agents.empty()) continue;
     const auto experiment = MakeExperiment(agents.front().name, environment.name);
     std::vector<ParameterInfo> own;
-    for (auto& p : experiment->Parameters())
-      if (p.path.starts_with("experiment.")) own.push_back(std::move(p));
-    std::cout << "experiment (every problem type):\n";
+    for (auto& p : experiment->Parameters()) {
+      if (!p.path.starts_with("experiment.")) continue;
+      // `rlbridge experiment` (remote components) takes the three limits; the rest need a native agent.
+      const bool both = p.path == "experiment.episodes" || p.path == "experiment.steps_per_episode" ||
+                        p.path == "experiment.total_steps";
+      p.description += both ? " [run, experiment]" : " [run only]";
+      own.push_back(std::move(p));
+    }
+    std::cout << "experiment (every problem type; [run, experiment]: `rlbridge run` and `rlbridge experiment` take "
+                 "it, [run only]: `rlbridge run` only):\n";
     PrintParameters(own, "  ");
     PrintReportedValues(*experiment->Source("experiment"), "experiment", "  ");
     return;

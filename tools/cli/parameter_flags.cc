@@ -1,5 +1,6 @@
 #include "tools/cli/parameter_flags.h"
 
+#include <algorithm>
 #include <array>
 #include <stdexcept>
 
@@ -29,7 +30,10 @@ std::vector<ParameterSetting> ParseParameterFlags(const std::vector<std::string>
         if (auto closest = ClosestName(flag, known_options)) message += "; did you mean '" + *closest + "'?";
       throw std::invalid_argument(message + " (parameters: --agent.NAME VALUE, --env.NAME VALUE, --param PATH=VALUE)");
     }
-    const std::string path(flag.substr(2));
+    // `--agent.accept-timeout` is `--agent.accept_timeout`: flags are spelt with dashes
+    // (`check --accept-timeout`), parameter names with underscores, and either form is accepted.
+    std::string path(flag.substr(2));
+    std::replace(path.begin() + static_cast<std::ptrdiff_t>(path.find('.')), path.end(), '-', '_');
     if (flag.size() < argument.size()) {
       settings.emplace_back(path, argument.substr(flag.size() + 1));
     } else if (i + 1 < extras.size() && !extras[i + 1].starts_with("--")) {

@@ -1,6 +1,7 @@
 // Parameters on the run command line: `--agent.epsilon 0.2`, `--agent.epsilon=0.2` (roots agent,
 // env, environment, experiment) and `--param agent.epsilon=0.2`. CLI11 leaves the first two forms
-// as extra arguments, which these functions turn into (path, value) pairs.
+// as extra arguments, which these functions turn into (path, value) pairs. A name may be written
+// with dashes as well as with the parameters' underscores: --agent.accept-timeout = --agent.accept_timeout.
 #pragma once
 
 #include <string>

@@ -19,11 +19,15 @@ class RunProgress final : public ExperimentObserver {
 
   // Steps are handed over in batches so the shared mutex is not taken on every step.
   void StepDone() override {
+    if (!stepping_) {
+      stepping_ = true;
+      display_.RunStepping();
+    }
     if (++pending_steps_ == kBatch) Flush();
   }
   void EpisodeEnded() override {
-    Flush();
-    display_.AddEpisode(episode_return_ ? episode_return_->read() : std::nullopt);
+    display_.AddEpisode(pending_steps_, episode_return_ ? episode_return_->read() : std::nullopt);
+    pending_steps_ = 0;
   }
   void ExperimentEnded() override { Flush(); }
 
@@ -38,11 +42,21 @@ class RunProgress final : public ExperimentObserver {
   ProgressDisplay& display_;
   const ReportedValue* episode_return_;
   std::int64_t pending_steps_ = 0;
+  bool stepping_ = false;
 };
 
 }  // namespace
 
-ProgressDisplay::ProgressDisplay(int runs) : runs_(runs), terminal_(isatty(STDERR_FILENO) == 1) {}
+ProgressDisplay::ProgressDisplay(int runs, std::function<Clock::time_point()> now)
+    : runs_(runs), terminal_(isatty(STDERR_FILENO) == 1), now_(std::move(now)), last_print_(now_()) {}
+
+void ProgressDisplay::RunStepping() {
+  std::lock_guard lock(mutex_);
+  if (stepping_) return;
+  stepping_ = true;
+  last_print_ = now_();
+  steps_at_last_print_ = steps_;
+}
 
 std::unique_ptr<ExperimentObserver> ProgressDisplay::ObserverFor(const ExperimentRunner& experiment) {
   {
@@ -63,8 +77,9 @@ void ProgressDisplay::AddSteps(std::int64_t steps) {
   PrintIfDue();
 }
 
-void ProgressDisplay::AddEpisode(std::optional<double> episode_return) {
+void ProgressDisplay::AddEpisode(std::int64_t steps, std::optional<double> episode_return) {
   std::lock_guard lock(mutex_);
+  steps_ += steps;
   ++episodes_;
   if (episode_return) {
     recent_returns_.push_back(*episode_return);
@@ -74,14 +89,21 @@ void ProgressDisplay::AddEpisode(std::optional<double> episode_return) {
 }
 
 void ProgressDisplay::PrintIfDue() {
-  const auto now = Clock::now();
+  if (!stepping_) return;
+  const auto now = now_();
+  if (now - last_print_ < std::chrono::seconds(1)) return;
+  Print(now);
+}
+
+void ProgressDisplay::Print(Clock::time_point now) {
   const double seconds = std::chrono::duration<double>(now - last_print_).count();
-  if (seconds < 1) return;
   std::string line = "episodes " + std::to_string(episodes_);
   if (total_episodes_ > 0) line += "/" + std::to_string(total_episodes_);
-  char rate[64];
-  std::snprintf(rate, sizeof rate, ", %.0f steps/s", static_cast<double>(steps_ - steps_at_last_print_) / seconds);
-  line += rate;
+  if (seconds > 0) {
+    char rate[64];
+    std::snprintf(rate, sizeof rate, ", %.0f steps/s", static_cast<double>(steps_ - steps_at_last_print_) / seconds);
+    line += rate;
+  }
   if (!recent_returns_.empty()) {
     const double mean = std::accumulate(recent_returns_.begin(), recent_returns_.end(), 0.0) /
                         static_cast<double>(recent_returns_.size());
@@ -98,10 +120,12 @@ void ProgressDisplay::PrintIfDue() {
   printed_ = true;
   last_print_ = now;
   steps_at_last_print_ = steps_;
+  episodes_at_last_print_ = episodes_;
 }
 
 void ProgressDisplay::Finish() {
   std::lock_guard lock(mutex_);
+  if (printed_ && (steps_ != steps_at_last_print_ || episodes_ != episodes_at_last_print_)) Print(now_());
   if (terminal_ && printed_) std::fputc('\n', stderr);
   printed_ = false;
 }

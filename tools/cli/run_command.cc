@@ -55,6 +55,11 @@ Config file (--config FILE, JSON; flags override it, --report replaces its repor
    "experiment": {"episodes": 100, "steps_per_episode": 500, "seed": 7, "runs": 4},
    "reports": ["file=returns.csv,every=episode"]}
 
+Remote components (--agent rlglue, --env rlglue) play the RL-Glue core toward one remote program: their
+  host/port parameters are the core's address, where they listen, as `rlbridge core --host/--port`;
+  accept_timeout (also --agent.accept-timeout) is `check --accept-timeout`; allow is `check --allow`
+  (comma-separated here); a probe that closes or sends no handshake is skipped until accept_timeout.
+
 Ctrl-C or SIGTERM stops between steps, keeps the rows written so far and exits 130 or 143.
 Exit codes: 0 done, 1 a run failed, 2 bad input.)";
 

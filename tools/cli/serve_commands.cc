@@ -37,6 +37,9 @@ Problem types (--problem-type): int-int, double-int, double-double. serve-agent 
 Control messages (agent_message / env_message, README "Control messages"): "rlbridge/1 hello",
   "rlbridge/1 freeze-learning", "rlbridge/1 unfreeze-learning", "rlbridge/1 seed N"; others get "".
 
+--host/--port: the address of the RL-Glue core, as RLGLUE_HOST/RLGLUE_PORT are for the reference programs;
+  this command is a client of the core, so it connects there (`core` and `check` listen there).
+
 Exit codes: 0 the session(s) ended with kRLTerm, 1 no core or a failed session, 2 bad input.)";
 
 struct ServeFlags {
