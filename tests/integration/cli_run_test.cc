@@ -349,4 +349,74 @@ TEST_F(CliRunTest, EveryLogLineOfEveryCommandHasOnePrefixFormat) {
   EXPECT_GE(log_lines, 3u);
 }
 
+
+// ---- One vocabulary across commands.
+
+TEST_F(CliRunTest, EveryHelpSaysHostAndPortAreTheCoresAddressAndWhetherTheCommandListensOrConnects) {
+  for (const char* command : {"serve-agent", "serve-env", "experiment"}) {
+    ASSERT_EQ(Run({command, "--help"}).exit_code, 0) << command;
+    const std::string out = File("stdout.txt");
+    EXPECT_THAT(out, HasSubstr("the RL-Glue core's port, which this client connects to")) << command;
+    EXPECT_THAT(out, HasSubstr("--host/--port: the address of the RL-Glue core")) << command;
+  }
+  ASSERT_EQ(Run({"check", "--help"}).exit_code, 0);
+  const std::string check = File("stdout.txt");
+  EXPECT_THAT(check, HasSubstr("the core's port, where the checker listens"));
+  EXPECT_THAT(check, HasSubstr("--host"));
+  EXPECT_THAT(check, HasSubstr("--allow"));
+  EXPECT_THAT(check, HasSubstr("--accept-timeout"));
+  ASSERT_EQ(Run({"run", "--help"}).exit_code, 0);
+  EXPECT_THAT(File("stdout.txt"), HasSubstr("accept_timeout (also --agent.accept-timeout) is `check --accept-timeout`"));
+}
+
+TEST_F(CliRunTest, AParameterNameMayBeSpeltWithDashesLikeAFlag) {
+  const Finished dashed = Run({"run", "--env", "rlglue", "--env.accept-timeout", "-1", "--agent", "random"});
+  EXPECT_EQ(dashed.exit_code, 2);
+  EXPECT_THAT(dashed.stderr_text, HasSubstr("env.accept_timeout: -1 is outside")) << dashed.stderr_text;
+}
+
+TEST_F(CliRunTest, ExperimentTakesRunsLimitsWithRunsDefaults) {
+  ASSERT_EQ(Run({"experiment", "--help"}).exit_code, 0);
+  const std::string out = File("stdout.txt");
+  EXPECT_THAT(out, HasSubstr("--total-steps"));
+  EXPECT_THAT(out, HasSubstr("default 2000"));
+  EXPECT_THAT(out, HasSubstr("default 500"));
+  const Finished refused = Run({"experiment", "--experiment.presentation_steps", "3"});
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_THAT(refused.stderr_text, HasSubstr("the others need a native agent, i.e. `rlbridge run`"));
+}
+
+TEST_F(CliRunTest, ListMarksTheExperimentParametersEachCommandTakes) {
+  ASSERT_EQ(Run({"list"}).exit_code, 0);
+  const std::string out = File("stdout.txt");
+  for (const char* taken : {"experiment.episodes", "experiment.steps_per_episode", "experiment.total_steps"}) {
+    const std::size_t at = out.find(std::string(taken) + " ");
+    ASSERT_NE(at, std::string::npos) << taken;
+    EXPECT_THAT(out.substr(at, out.find('\n', at) - at), HasSubstr("[run, experiment]")) << taken;
+  }
+  const std::size_t at = out.find("experiment.presentation_steps");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_THAT(out.substr(at, out.find('\n', at) - at), HasSubstr("[run only]"));
+}
+
+TEST_F(CliRunTest, AnUnknownServedNameListsEachNameOnce) {
+  const Finished finished = Run({"serve-agent", "nothing"});
+  EXPECT_EQ(finished.exit_code, 2);
+  EXPECT_THAT(finished.stderr_text, HasSubstr("(q-learning, random, rlglue, sarsa)\n"));
+}
+
+TEST_F(CliRunTest, TheConnectErrorDoesNotAssumeTheCoreIsOursAndRetriesAreQuiet) {
+  const Finished finished = Run({"serve-agent", "random", "--port", "1", "--connect-timeout", "1"});
+  EXPECT_EQ(finished.exit_code, 1);
+  EXPECT_THAT(finished.stderr_text, HasSubstr("is an RL-Glue core (rl_glue or `rlbridge core`) listening there?\n"));
+  EXPECT_EQ(finished.stderr_text.back(), '\n') << "the fatal error ends its line";
+  const std::vector<std::string> lines = Lines(finished.stderr_text);
+  const auto info_retries = std::count_if(lines.begin(), lines.end(), [](const std::string& line) {
+    return line.find("retrying in") != std::string::npos;
+  });
+  EXPECT_EQ(info_retries, 1) << "only the first retry is an info line:\n" << finished.stderr_text;
+  const Finished debug = Run({"--log-level", "debug", "serve-agent", "random", "--port", "1", "--connect-timeout", "1"});
+  EXPECT_THAT(debug.stderr_text, HasSubstr("[debug]"));
+}
+
 }  // namespace
