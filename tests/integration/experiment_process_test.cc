@@ -126,4 +126,23 @@ TEST_F(ExperimentProcessTest, SigtermStopsTheSameWayAndExits143) {
 }
 
 }  // namespace
+
+TEST_F(ExperimentProcessTest, TotalStepsEndsTheRunAsInRunCuttingTheLastEpisode) {
+  ChildProcess experiment = Experiment({"--episodes", "0", "--max-steps", "3", "--total-steps", "7", "--out", "."});
+  experiment.ForwardStdoutToStderr();
+  const std::optional<int> status = experiment.WaitForExit(kWait);
+  ASSERT_TRUE(status && WIFEXITED(*status) && WEXITSTATUS(*status) == 0)
+      << (status ? DescribeWaitStatus(*status) : "still running");
+  std::istringstream lines(ReadAll(cwd_ / "episodes.csv"));
+  std::string line;
+  std::getline(lines, line);
+  int total = 0;
+  while (std::getline(lines, line)) {
+    const int length = std::stoi(line.substr(line.find(',') + 1));
+    EXPECT_LE(length, 3) << line;
+    total += length;
+  }
+  EXPECT_EQ(total, 7);
+}
+
 }  // namespace rlbridge::testing
