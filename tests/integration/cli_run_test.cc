@@ -334,6 +334,14 @@ TEST_F(CliRunTest, OutPutsRelativeReportsInsideTheFolderAndBadInputLeavesNoFolde
   EXPECT_TRUE(Folders(directory_ / "runs").empty()) << "a refused run makes no folder";
 }
 
+TEST_F(CliRunTest, AbsoluteReportFilesNeedNoFolderAndGetNone) {
+  const std::string file = (directory_ / "abs.csv").string();
+  const Finished finished = Run(With(kShortRandomRun, {"--report", "file=" + file}));
+  ASSERT_EQ(finished.exit_code, 0) << finished.stderr_text;
+  EXPECT_EQ(Lines(File("abs.csv")).size(), 4u);
+  EXPECT_FALSE(std::filesystem::exists(directory_ / "runs")) << "no empty folder left behind";
+}
+
 TEST_F(CliRunTest, EveryLogLineOfEveryCommandHasOnePrefixFormat) {
   const Finished run = Run(kShortRandomRun);
   const Finished serve = Run({"serve-agent", "random", "--port", "1", "--connect-timeout", "0.2"});

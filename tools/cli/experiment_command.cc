@@ -181,6 +181,7 @@ class ExperimentProgram {
       }
     }
     folder_ = OutputFolder::Prepare(flags_.output, "experiment", specs, 1);
+    destination_ = folder_->Describe(specs);
     try {
       const ReportSources sources{values_.published, no_values_, no_values_, "the remote agent",
                                   "the remote environment"};
@@ -196,7 +197,8 @@ class ExperimentProgram {
     stepping_ = NeedsSteps(specs, values_.published);
   }
 
-  const OutputFolder& folder() const { return *folder_; }
+  // The folder, or the report files when they are all absolute.
+  const std::string& destination() const { return destination_; }
 
   void Run() {
     experiment_.Connect();
@@ -281,6 +283,7 @@ class ExperimentProgram {
   EpisodeValues values_;
   ReportedValues no_values_;
   std::optional<OutputFolder> folder_;
+  std::string destination_;
   std::vector<std::unique_ptr<CsvReport>> reports_;
   std::vector<ExperimentObserver*> observers_;
   bool stepping_ = false;
@@ -298,7 +301,7 @@ int RunExperiment(const ExperimentFlags& flags, const CLI::App& command) {
     std::cerr << "rlbridge experiment: " << error.what() << "\n";
     return kExitBadInput;
   }
-  StderrLog().info("rlbridge experiment: writing reports to {}/", program->folder().path().string());
+  StderrLog().info("rlbridge experiment: writing reports to {}", program->destination());
   InstallStopSignalHandlers();
   try {
     program->Run();
@@ -315,7 +318,7 @@ int RunExperiment(const ExperimentFlags& flags, const CLI::App& command) {
   }
   if (const int signal_number = ReceivedStopSignal(); signal_number != 0) {
     std::cerr << "rlbridge experiment: stopped by " << (signal_number == SIGINT ? "SIGINT" : "SIGTERM")
-              << "; kept the rows complete so far in " << program->folder().path().string() << "/\n";
+              << "; kept the rows complete so far in " << program->destination() << "\n";
     return 128 + signal_number;
   }
   return 0;

@@ -1,5 +1,6 @@
 #include "tools/cli/output_folder.h"
 
+#include <algorithm>
 #include <ctime>
 #include <stdexcept>
 #include <system_error>
@@ -49,6 +50,9 @@ OutputFolder OutputFolder::Prepare(const OutputFlags& flags, const std::string& 
     folder.path_ = flags.out;
     folder.created_ = fs::create_directories(folder.path_, error);
     if (error) throw std::invalid_argument("--out " + flags.out + ": cannot make the folder: " + error.message());
+  } else if (std::all_of(specs.begin(), specs.end(),
+                         [](const ReportSpec& spec) { return fs::path(spec.file).is_absolute(); })) {
+    // Every report already names where it goes: no folder to make (path() stays empty).
   } else {
     const fs::path base = DefaultOutputPath(default_name);
     fs::create_directories(base.parent_path(), error);
@@ -78,6 +82,13 @@ OutputFolder OutputFolder::Prepare(const OutputFlags& flags, const std::string& 
     }
   }
   return folder;
+}
+
+std::string OutputFolder::Describe(const std::vector<ReportSpec>& specs) const {
+  if (!path_.empty()) return path_.string() + "/";
+  std::string files;
+  for (const ReportSpec& spec : specs) files += (files.empty() ? "" : ", ") + spec.file;
+  return files;
 }
 
 void OutputFolder::DiscardIfUnused() const {

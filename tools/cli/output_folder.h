@@ -35,7 +35,10 @@ class OutputFolder {
   static OutputFolder Prepare(const OutputFlags& flags, const std::string& default_name,
                               std::vector<ReportSpec>& specs, int runs);
 
+  // Empty when no --out was given and every report file is absolute: nothing was made.
   const std::filesystem::path& path() const { return path_; }
+  // "runs/grid-q-learning-20261215-200101/", or the report files when path() is empty.
+  std::string Describe(const std::vector<ReportSpec>& specs) const;
   // Removes the folder again if this run made it and nothing was written into it (bad input found
   // after Prepare), so a mistyped parameter leaves no empty folders behind.
   void DiscardIfUnused() const;

@@ -131,11 +131,13 @@ int Run(const RunFlags& flags, const CLI::App& command) {
   std::optional<RunSeries> series;
   std::optional<ProgressDisplay> progress;
   std::optional<OutputFolder> folder;
+  std::string destination;
   try {
     RunSettings settings = SettingsFromFlags(flags, command);
     if (!flags.config_file.empty()) settings = Overlay(ReadRunSettingsFile(flags.config_file), settings);
     SeriesPlan plan = PlanFrom(settings);
     folder = OutputFolder::Prepare(flags.output, plan.environment + "-" + plan.agent, plan.reports, plan.runs);
+    destination = folder->Describe(plan.reports);
     progress.emplace(plan.runs);
     series.emplace(std::move(plan),
                    [&](int, const ExperimentRunner& experiment) { return progress->ObserverFor(experiment); });
@@ -144,7 +146,7 @@ int Run(const RunFlags& flags, const CLI::App& command) {
     std::cerr << "rlbridge run: " << e.what() << "\n";
     return kExitBadInput;
   }
-  StderrLog().info("rlbridge run: writing reports to {}/", folder->path().string());
+  StderrLog().info("rlbridge run: writing reports to {}", destination);
 
   InstallStopSignalHandlers();
   SeriesOutcome outcome;

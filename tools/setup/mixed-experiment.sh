@@ -6,7 +6,7 @@
 #   rlbridge experiment        the experiment program (C++), printing learning progress
 # Every process is started here and stopped on exit, whatever happens. Usage:
 #   mixed-experiment.sh RLBRIDGE_BINARY [EPISODES]
-# The per-episode report goes to main-job-episodes.csv beside the binary's build folder.
+# The per-episode report goes to main-job/YYYYmmdd-HHMMSS/episodes.csv in the binary's build folder.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 rlbridge=$1
@@ -44,9 +44,11 @@ pids+=($!)
 echo "main job: C++ grid environment and Python Q-learning agent connecting; $episodes episodes of at most 500 steps"
 echo "main job: the optimal return on this map is -19 (20 steps to the goal)"
 
-report=$(cd "$(dirname "$rlbridge")/.." && pwd)/main-job-episodes.csv
-if ! "$rlbridge" experiment --port "$port" --episodes "$episodes" --max-steps 500 \
-       --report "file=$report,every=episode,columns=episode;episode_length;episode_return"; then
+# A folder per run under the build folder: a rerun never replaces an earlier run's report.
+out=$(cd "$(dirname "$rlbridge")/.." && pwd)/main-job/$(date +%Y%m%d-%H%M%S)
+report=$out/episodes.csv
+if ! "$rlbridge" experiment --port "$port" --episodes "$episodes" --max-steps 500 --out "$out" \
+       --report "file=episodes.csv,every=episode,columns=episode;episode_length;episode_return"; then
   echo "--- core log";        cat "$work/core.log"
   echo "--- environment log"; cat "$work/env.log"
   echo "--- agent log";       cat "$work/agent.log"
