@@ -61,10 +61,17 @@ double MeanReturn(const std::vector<Episode>& episodes, std::size_t from, std::s
   return sum / static_cast<double>(to - from);
 }
 
+// A report path in the test folder with no file there: reports never replace an earlier run's file.
+std::filesystem::path FreshTempFile(const std::string& name) {
+  const std::filesystem::path path = std::filesystem::path(::testing::TempDir()) / name;
+  std::filesystem::remove(path);
+  return path;
+}
+
 TEST(ServeProcesses, ServedQLearningLearnsTheServedGridsShortestPathThroughTheCore) {
   CoreProcess core;
   const std::string port = std::to_string(core.port());
-  const std::filesystem::path report = std::filesystem::path(::testing::TempDir()) / "serve_grid_returns.csv";
+  const std::filesystem::path report = FreshTempFile("serve_grid_returns.csv");
   ChildProcess environment(ServeGrid(core.port()));
   // Greedy with Q starting at 0 (above every true value, rewards are -1) explores systematically;
   // beta = 1 is exact in this deterministic map, so the greedy path becomes the shortest one (by
@@ -88,7 +95,7 @@ TEST(ServeProcesses, ServedQLearningLearnsTheServedGridsShortestPathThroughTheCo
   EXPECT_LT(episodes.front().episode_return, -19);
 
   // Serving changes nothing: the same agent, environment and seed run natively write the same report.
-  const std::filesystem::path native = std::filesystem::path(::testing::TempDir()) / "native_grid_returns.csv";
+  const std::filesystem::path native = FreshTempFile("native_grid_returns.csv");
   ChildProcess run({RlbridgeBinary(), "run", "--agent", "q-learning", "--env", "grid", "--env.grid_type", "cichosz-phd",
                     "--agent.epsilon", "0", "--agent.beta", "1", "--seed", "3", "--episodes", "100", "--report",
                     "file=" + native.string() + ",every=episode,columns=episode;episode_length;episode_return"});
@@ -102,7 +109,7 @@ TEST(ServeProcesses, ServedQLearningLearnsTheServedGridsShortestPathThroughTheCo
 TEST(ServeProcesses, StepByStepReportsSeeEveryStepOfTheSameEpisodes) {
   CoreProcess core;
   const std::string port = std::to_string(core.port());
-  const std::filesystem::path report = std::filesystem::path(::testing::TempDir()) / "serve_grid_steps.csv";
+  const std::filesystem::path report = FreshTempFile("serve_grid_steps.csv");
   ChildProcess environment(ServeGrid(core.port()));
   ChildProcess agent({RlbridgeBinary(), "serve-agent", "q-learning", "--port", port, "--epsilon", "0", "--beta", "1"});
   // A per-step column forces RL_start/RL_step instead of RL_episode.
@@ -132,7 +139,7 @@ TEST(ServeProcesses, PythonTabularQAgentImprovesOnTheServedGrid) {
   ChildProcess environment(ServeGrid(core.port()));
   ChildProcess agent({RLBRIDGE_PYTHON, RLBRIDGE_PYTHON_PEER, "agent", "--kind", "tabular-q", "--port", port, "--seed", "5",
                       "--alpha", "0.5", "--epsilon", "0.05"});
-  const std::filesystem::path report = std::filesystem::path(::testing::TempDir()) / "serve_python_returns.csv";
+  const std::filesystem::path report = FreshTempFile("serve_python_returns.csv");
   ChildProcess experiment({RlbridgeBinary(), "experiment", "--port", port, "--episodes", "60", "--report",
                            "file=" + report.string()});
   const std::vector<Episode> episodes = ReadEpisodes(experiment);
@@ -153,7 +160,7 @@ TEST(ServeProcesses, ExperimentWithoutACoreExitsNonZeroSayingSo) {
     unused_port = probe.port();
   }
   ChildProcess experiment({RlbridgeBinary(), "experiment", "--port", std::to_string(unused_port), "--connect-timeout",
-                           "0.2", "--report", "file=" + (std::filesystem::path(::testing::TempDir()) / "none.csv").string()});
+                           "0.2", "--report", "file=" + FreshTempFile("none.csv").string()});
   const auto status = experiment.WaitForExit(kSessionDeadline);
   ASSERT_TRUE(status.has_value());
   EXPECT_TRUE(WIFEXITED(*status) && WEXITSTATUS(*status) == 1) << DescribeWaitStatus(*status);
