@@ -290,7 +290,9 @@ PeerOptions ListenParameters::Options() const {
   const std::string& allow = allow_.Get();
   for (std::size_t begin = 0; begin < allow.size();) {
     const std::size_t comma = std::min(allow.find(',', begin), allow.size());
-    if (comma > begin) networks.push_back(allow.substr(begin, comma - begin));
+    std::string network = allow.substr(begin, comma - begin);
+    std::erase(network, ' ');  // "10.1.0.0/16, 192.168.1.7" reads as the user meant it
+    if (!network.empty()) networks.push_back(std::move(network));
     begin = comma + 1;
   }
   options.allow = net::AllowList::FromNetworks(networks);

@@ -163,7 +163,7 @@ TEST(RLGlueListenerTest, AnAllowListAdmitsListeningBeyondLoopback) {
   RLGlueAgentII proxy;
   proxy.Parameters().Find("host")->SetText("0.0.0.0");
   proxy.Parameters().Find("port")->SetText("0");
-  proxy.Parameters().Find("allow")->SetText("127.0.0.0/8,10.0.0.0/8");
+  proxy.Parameters().Find("allow")->SetText("127.0.0.0/8, 10.0.0.0/8");  // spaces after commas are fine
   EXPECT_NE(proxy.Listen(), 0);
 }
 
