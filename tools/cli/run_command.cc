@@ -15,6 +15,7 @@
 #include "core/reporting/report_spec.h"
 #include "core/runs/run_series.h"
 #include "tools/cli/command.h"
+#include "tools/cli/output_folder.h"
 #include "tools/cli/parameter_flags.h"
 #include "tools/cli/progress.h"
 #include "tools/cli/stderr_log.h"
@@ -29,6 +30,10 @@ constexpr int kExitRunFailed = 1;
 constexpr const char* kRunFooter = R"(Parameters: --agent.NAME VALUE, --env.NAME VALUE, --experiment.NAME VALUE (or NAME=VALUE),
   or --param PATH=VALUE; `rlbridge list` shows every parameter with its default and bounds.
   --episodes, --max-steps and --total-steps set experiment.episodes, .steps_per_episode, .total_steps.
+
+Output: every run writes into a fresh folder runs/ENV-AGENT-YYYYmmdd-HHMMSS/ (printed at start), or into
+  --out DIR; relative report files go inside it. A report file that already exists is never replaced:
+  the run stops before it starts, naming the file, unless --overwrite.
 
 Reports (--report, repeatable; default: file=episodes.csv,every=episode,columns=episode;episode_length;episode_return):
   spec     := item ("," item)*               file=PATH is required, the rest optional
@@ -50,6 +55,11 @@ Config file (--config FILE, JSON; flags override it, --report replaces its repor
    "experiment": {"episodes": 100, "steps_per_episode": 500, "seed": 7, "runs": 4},
    "reports": ["file=returns.csv,every=episode"]}
 
+Remote components (--agent rlglue, --env rlglue) play the RL-Glue core toward one remote program: their
+  host/port parameters are the core's address, where they listen, as `rlbridge core --host/--port`;
+  accept_timeout (also --agent.accept-timeout) is `check --accept-timeout`; allow is `check --allow`
+  (comma-separated here); a probe that closes or sends no handshake is skipped until accept_timeout.
+
 Ctrl-C or SIGTERM stops between steps, keeps the rows written so far and exits 130 or 143.
 Exit codes: 0 done, 1 a run failed, 2 bad input.)";
 
@@ -64,6 +74,7 @@ struct RunFlags {
   std::optional<int> runs;
   std::vector<std::string> reports;
   std::vector<std::string> parameters;
+  OutputFlags output;
 };
 
 // The flags as settings, in the order they override each other: the shorthands, then --param, then
@@ -119,17 +130,23 @@ std::string Joined(const std::vector<std::filesystem::path>& files) {
 int Run(const RunFlags& flags, const CLI::App& command) {
   std::optional<RunSeries> series;
   std::optional<ProgressDisplay> progress;
+  std::optional<OutputFolder> folder;
+  std::string destination;
   try {
     RunSettings settings = SettingsFromFlags(flags, command);
     if (!flags.config_file.empty()) settings = Overlay(ReadRunSettingsFile(flags.config_file), settings);
     SeriesPlan plan = PlanFrom(settings);
+    folder = OutputFolder::Prepare(flags.output, plan.environment + "-" + plan.agent, plan.reports, plan.runs);
+    destination = folder->Describe(plan.reports);
     progress.emplace(plan.runs);
     series.emplace(std::move(plan),
                    [&](int, const ExperimentRunner& experiment) { return progress->ObserverFor(experiment); });
-  } catch (const std::exception& e) {  // unknown names, bad parameters, report specs, config files
+  } catch (const std::exception& e) {  // unknown names, bad parameters, report specs, config files, clashes
+    if (folder) folder->DiscardIfUnused();
     std::cerr << "rlbridge run: " << e.what() << "\n";
     return kExitBadInput;
   }
+  StderrLog().info("rlbridge run: writing reports to {}", destination);
 
   InstallStopSignalHandlers();
   SeriesOutcome outcome;
@@ -170,6 +187,7 @@ void AddRunCommand(CLI::App& root, int& exit_code) {
   command->add_option("--report", flags->reports, "report spec, repeatable (grammar below)");
   command->add_option("--config", flags->config_file, "JSON config file (schema below); flags override it");
   command->add_option("--param", flags->parameters, "parameter PATH=VALUE, repeatable (agent.epsilon=0.2)");
+  AddOutputFlags(*command, flags->output);
   // A flag given twice takes its last value, so a command line can be extended to override itself.
   for (CLI::Option* option : command->get_options())
     if (option->get_name() != "--report" && option->get_name() != "--param")
