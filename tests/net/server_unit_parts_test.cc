@@ -163,7 +163,9 @@ TEST(LatencyHistogram, EveryBucketHoldsItsRangeAndIsAtMostOneSixteenthWide) {
     ASSERT_EQ(LatencyHistogram::BucketOf(lower), bucket);
     ASSERT_EQ(LatencyHistogram::BucketOf(upper - 1), bucket);
     ASSERT_EQ(LatencyHistogram::BucketOf(upper), bucket + 1);
-    if (bucket >= 16) ASSERT_LE(static_cast<double>(upper) / static_cast<double>(lower), 1.0 + 1.0 / 16.0);
+    if (bucket >= 16) {
+      ASSERT_LE(static_cast<double>(upper) / static_cast<double>(lower), 1.0 + 1.0 / 16.0);
+    }
   }
   EXPECT_EQ(LatencyHistogram::BucketOf(~std::uint64_t{0}), LatencyHistogram::kBuckets - 1);
 }
