@@ -378,16 +378,30 @@ std::unique_ptr<ExperimentRunner> MakeExperiment(std::string_view agent_name, st
   const auto environments = registry.Find(ComponentKind::kEnvironment, environment_name);
   RequireFound(ComponentKind::kAgent, agent_name, agents);
   RequireFound(ComponentKind::kEnvironment, environment_name, environments);
-  for (const auto& environment : environments) {
-    for (const auto& agent : agents) {
-      if (!(agent.problem_type == environment.problem_type)) continue;
-      const ProblemType type = agent.problem_type;
-      if (type == ProblemTypeOf<int, int>()) return MakeTyped<int, int>(agent_name, environment_name, std::move(config));
-      if (type == ProblemTypeOf<double, int>())
-        return MakeTyped<double, int>(agent_name, environment_name, std::move(config));
-      return MakeTyped<double, double>(agent_name, environment_name, std::move(config));
-    }
+  std::vector<ProblemType> shared;
+  for (const auto& environment : environments)
+    for (const auto& agent : agents)
+      if (agent.problem_type == environment.problem_type &&
+          (!config.problem_type || *config.problem_type == agent.problem_type))
+        shared.push_back(agent.problem_type);
+  if (shared.size() > 1) {
+    std::string choices;
+    for (const ProblemType& type : shared) choices += (choices.empty() ? "" : ", ") + type.FlagName();
+    throw std::invalid_argument("agent '" + std::string(agent_name) + "' and environment '" +
+                                std::string(environment_name) + "' both exist for several problem types (" + choices +
+                                "); choose one with --problem-type");
   }
+  if (shared.size() == 1) {
+    const ProblemType type = shared.front();
+    if (type == ProblemTypeOf<int, int>()) return MakeTyped<int, int>(agent_name, environment_name, std::move(config));
+    if (type == ProblemTypeOf<double, int>()) return MakeTyped<double, int>(agent_name, environment_name, std::move(config));
+    return MakeTyped<double, double>(agent_name, environment_name, std::move(config));
+  }
+  if (config.problem_type)
+    throw std::invalid_argument("agent '" + std::string(agent_name) + "' and environment '" +
+                                std::string(environment_name) + "' do not both exist for " + config.problem_type->Name() +
+                                " (--problem-type " + config.problem_type->FlagName() + "); agent: " + TypesOf(agents) +
+                                ", environment: " + TypesOf(environments));
   std::vector<ComponentInfo> fitting;
   for (const auto& environment : environments)
     for (auto& info : registry.Agents(environment.problem_type)) fitting.push_back(std::move(info));

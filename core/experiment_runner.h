@@ -24,6 +24,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <stop_token>
 #include <string>
@@ -46,6 +47,10 @@ struct ExperimentConfig {
   std::vector<std::pair<std::string, std::string>> parameters = {};
   // Replaces the seeded streams, e.g. with a scripted sequence in tests. Empty = SeededRngFactory(seed).
   RngFactory rng_factory = nullptr;
+  // Which registration of the two names to pair when both exist for several problem types ("random"
+  // and "rlglue" exist for all three, "actor-critic" too). Empty: the one problem type they share;
+  // MakeExperiment refuses a choice it would have to guess.
+  std::optional<ProblemType> problem_type = std::nullopt;
 };
 
 struct RunResult {

@@ -10,6 +10,7 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <vector>
 
@@ -29,7 +30,12 @@ struct ProblemType {
   friend bool operator==(const ProblemType&, const ProblemType&) = default;
   // "(int state, int action)": how errors and `rlbridge list` name it.
   std::string Name() const;
+  // "int-int", "double-int", "double-double": how a command line names it (--problem-type).
+  std::string FlagName() const;
 };
+
+// The inverse of FlagName(); throws std::invalid_argument naming the three choices.
+ProblemType ParseProblemType(std::string_view flag_name);
 
 template <class S, class A>
 constexpr ProblemType ProblemTypeOf() {

@@ -73,6 +73,7 @@ std::unique_ptr<RunSeries::PreparedRun> RunSeries::Prepare(int run) const {
   ExperimentConfig config;
   config.seed = prepared->seed;
   config.parameters = plan_.parameters;
+  config.problem_type = plan_.problem_type;
   prepared->experiment = MakeExperiment(plan_.agent, plan_.environment, std::move(config));
   const ExperimentRunner& experiment = *prepared->experiment;
   const ReportSources sources{RequireSource(experiment, "experiment"), RequireSource(experiment, "agent"),

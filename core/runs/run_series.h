@@ -30,6 +30,7 @@ struct SeriesPlan {
   int runs = 1;
   int threads = 0;  // 0: DefaultRunThreads(runs)
   std::vector<ReportSpec> reports;
+  std::optional<ProblemType> problem_type = std::nullopt;  // ExperimentConfig::problem_type
 };
 
 struct RunRecord {

@@ -95,6 +95,20 @@ TEST(MakeExperimentTest, CompatiblePairBuildsTheMatchingInstantiation) {
   EXPECT_EQ(MakeExperiment("random", "grid")->GetProblemType(), (ProblemTypeOf<int, int>()));
 }
 
+TEST(MakeExperimentTest, AProblemTypePicksOneOfSeveralSharedRegistrations) {
+  // "random" exists for all three problem types; test-plane only for (double, double).
+  EXPECT_EQ(MakeExperiment("random", "test-plane", {.problem_type = ProblemTypeOf<double, double>()})->GetProblemType(),
+            (ProblemTypeOf<double, double>()));
+  EXPECT_THAT(ErrorOf([] { MakeExperiment("random", "test-plane", {.problem_type = ProblemTypeOf<int, int>()}); }),
+              HasSubstr("do not both exist for (int state, int action) (--problem-type int-int)"));
+}
+
+TEST(MakeExperimentTest, ProblemTypeFlagNamesRoundTrip) {
+  for (const ProblemType type : {ProblemTypeOf<int, int>(), ProblemTypeOf<double, int>(), ProblemTypeOf<double, double>()})
+    EXPECT_EQ(ParseProblemType(type.FlagName()), type);
+  EXPECT_THAT(ErrorOf([] { ParseProblemType("int"); }), HasSubstr("expected int-int, double-int or double-double"));
+}
+
 TEST(MakeExperimentTest, UnknownAgentListsEachNameOnce) {
   EXPECT_EQ(ErrorOf([] { MakeExperiment("nonexistent", "grid"); }), "no agent 'nonexistent' (actor-critic, q-learning, random, sarsa)");
 }

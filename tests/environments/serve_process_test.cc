@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -27,18 +28,26 @@ void ExpectEveryCheckPasses(const std::string& name, const std::string& observat
   ASSERT_TRUE(run.report.is_object()) << name << "\n" << run.checker_stderr;
   EXPECT_EQ(run.exit_code, 0) << run.Table();
   EXPECT_TRUE(run.report["passed"].get<bool>()) << run.Table();
-  bool session_ended = false;
+  // Every nominal check passes; a probe beyond the task spec (an action outside ACTIONS, a 600 KB or
+  // an empty action) that the served environment refuses by closing is REFUSED, and only the rows
+  // after it are skipped (rlbridge check's scoring, proxies/conformance/battery.h).
+  static const std::set<std::string> kProbesBeyondTheSpec = {"extreme action values", "600 KB action", "empty action"};
+  std::string refused;
   for (const auto& row : run.report["checks"]) {
-    if (session_ended) {
+    const std::string check = row["name"];
+    if (!refused.empty()) {
       EXPECT_EQ(row["result"], "SKIP") << name << "\n" << run.Table();
-      EXPECT_NE(row["why"].get<std::string>().find("'empty action' ended the session"), std::string::npos)
+      EXPECT_NE(row["why"].get<std::string>().find("'" + refused + "' ended the session"), std::string::npos)
           << run.Table();
       continue;
     }
+    if (row["result"] == "REFUSED") {
+      EXPECT_TRUE(kProbesBeyondTheSpec.contains(check)) << check << " refused\n" << run.Table();
+      refused = check;
+      continue;
+    }
     EXPECT_EQ(row["result"], "PASS") << name << "\n" << run.Table();
-    if (row["name"] == "empty action") session_ended = true;
   }
-  EXPECT_TRUE(session_ended) << "no 'empty action' row\n" << run.Table();
   const auto init = run.Row("env_init");
   ASSERT_FALSE(init.empty()) << run.Table();
   EXPECT_NE(init["why"].get<std::string>().find("a Task Spec 3.0 our parser reads (observations " + observation_shape),

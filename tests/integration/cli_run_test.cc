@@ -378,9 +378,23 @@ TEST_F(CliRunTest, EveryHelpSaysHostAndPortAreTheCoresAddressAndWhetherTheComman
 }
 
 TEST_F(CliRunTest, AParameterNameMayBeSpeltWithDashesLikeAFlag) {
-  const Finished dashed = Run({"run", "--env", "rlglue", "--env.accept-timeout", "-1", "--agent", "random"});
+  const Finished dashed =
+      Run({"run", "--env", "rlglue", "--env.accept-timeout", "-1", "--agent", "random", "--problem-type", "int-int"});
   EXPECT_EQ(dashed.exit_code, 2);
   EXPECT_THAT(dashed.stderr_text, HasSubstr("env.accept_timeout: -1 is outside")) << dashed.stderr_text;
+}
+
+TEST_F(CliRunTest, NamesRegisteredForSeveralProblemTypesNeedAProblemType) {
+  const Finished ambiguous = Run({"run", "--env", "rlglue", "--agent", "actor-critic", "--episodes", "1"});
+  EXPECT_EQ(ambiguous.exit_code, 2);
+  EXPECT_THAT(ambiguous.stderr_text, HasSubstr("int-int, double-int, double-double); choose one with --problem-type"))
+      << ambiguous.stderr_text;
+  const Finished wrong = Run({"run", "--env", "grid", "--agent", "actor-critic", "--problem-type", "double-int"});
+  EXPECT_EQ(wrong.exit_code, 2);
+  EXPECT_THAT(wrong.stderr_text, HasSubstr("do not both exist for (double state, int action)")) << wrong.stderr_text;
+  const Finished unknown = Run({"run", "--env", "grid", "--agent", "random", "--problem-type", "int"});
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_THAT(unknown.stderr_text, HasSubstr("expected int-int, double-int or double-double")) << unknown.stderr_text;
 }
 
 TEST_F(CliRunTest, ExperimentTakesRunsLimitsWithRunsDefaults) {
@@ -410,7 +424,7 @@ TEST_F(CliRunTest, ListMarksTheExperimentParametersEachCommandTakes) {
 TEST_F(CliRunTest, AnUnknownServedNameListsEachNameOnce) {
   const Finished finished = Run({"serve-agent", "nothing"});
   EXPECT_EQ(finished.exit_code, 2);
-  EXPECT_THAT(finished.stderr_text, HasSubstr("(q-learning, random, rlglue, sarsa)\n"));
+  EXPECT_THAT(finished.stderr_text, HasSubstr("(actor-critic, q-learning, random, rlglue, sarsa)\n"));
 }
 
 TEST_F(CliRunTest, TheConnectErrorDoesNotAssumeTheCoreIsOursAndRetriesAreQuiet) {

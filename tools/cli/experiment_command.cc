@@ -82,7 +82,7 @@ Limits RunDefaults() {
   for (const ComponentInfo& environment : registry.Environments()) {
     const auto agents = registry.Agents(environment.problem_type);
     if (agents.empty()) continue;
-    for (const ParameterInfo& parameter : MakeExperiment(agents.front().name, environment.name)->Parameters()) {
+    for (const ParameterInfo& parameter : MakeExperiment(agents.front().name, environment.name, {.problem_type = environment.problem_type})->Parameters()) {
       if (parameter.path == kEpisodes) limits.episodes = std::stoll(parameter.default_value);
       if (parameter.path == kStepsPerEpisode) limits.max_steps = std::stoll(parameter.default_value);
       if (parameter.path == kTotalSteps) limits.total_steps = std::stoll(parameter.default_value);

@@ -61,7 +61,7 @@ void PrintExperiment() {
   for (const ComponentInfo& environment : registry.Environments()) {
     const auto agents = registry.Agents(environment.problem_type);
     if (agents.empty()) continue;
-    const auto experiment = MakeExperiment(agents.front().name, environment.name);
+    const auto experiment = MakeExperiment(agents.front().name, environment.name, {.problem_type = environment.problem_type});
     std::vector<ParameterInfo> own;
     for (auto& p : experiment->Parameters()) {
       if (!p.path.starts_with("experiment.")) continue;

@@ -74,6 +74,7 @@ struct RunFlags {
   std::optional<int> runs;
   std::vector<std::string> reports;
   std::vector<std::string> parameters;
+  std::string problem_type;
   OutputFlags output;
 };
 
@@ -136,6 +137,7 @@ int Run(const RunFlags& flags, const CLI::App& command) {
     RunSettings settings = SettingsFromFlags(flags, command);
     if (!flags.config_file.empty()) settings = Overlay(ReadRunSettingsFile(flags.config_file), settings);
     SeriesPlan plan = PlanFrom(settings);
+    if (!flags.problem_type.empty()) plan.problem_type = ParseProblemType(flags.problem_type);
     folder = OutputFolder::Prepare(flags.output, plan.environment + "-" + plan.agent, plan.reports, plan.runs);
     destination = folder->Describe(plan.reports);
     progress.emplace(plan.runs);
@@ -187,6 +189,9 @@ void AddRunCommand(CLI::App& root, int& exit_code) {
   command->add_option("--report", flags->reports, "report spec, repeatable (grammar below)");
   command->add_option("--config", flags->config_file, "JSON config file (schema below); flags override it");
   command->add_option("--param", flags->parameters, "parameter PATH=VALUE, repeatable (agent.epsilon=0.2)");
+  command->add_option("--problem-type", flags->problem_type,
+                      "int-int, double-int or double-double: which registration to pair when both names exist for "
+                      "several (random, rlglue, actor-critic); default: the one they share");
   AddOutputFlags(*command, flags->output);
   // A flag given twice takes its last value, so a command line can be extended to override itself.
   for (CLI::Option* option : command->get_options())

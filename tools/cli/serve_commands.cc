@@ -50,12 +50,9 @@ struct ServeFlags {
   ConnectionFlags connection;
 };
 
-std::optional<ProblemType> ParseProblemType(const std::string& text) {
-  if (text.empty()) return std::nullopt;
-  if (text == "int-int") return ProblemTypeOf<int, int>();
-  if (text == "double-int") return ProblemTypeOf<double, int>();
-  if (text == "double-double") return ProblemTypeOf<double, double>();
-  throw std::invalid_argument("--problem-type " + text + ": expected int-int, double-int or double-double");
+std::optional<ProblemType> OptionalProblemType(const std::string& flag_name) {
+  if (flag_name.empty()) return std::nullopt;
+  return ParseProblemType(flag_name);
 }
 
 // `--epsilon 0.1` means `--agent.epsilon 0.1` here: a served command has one component, so the root
@@ -120,7 +117,7 @@ int ServeAgent(const ServeFlags& flags, const CLI::App& command) {
   proxies::ServeAgentOptions options;
   client::ConnectionOptions connection;
   try {
-    options = {flags.name, ParseProblemType(flags.problem_type), ComponentParameters(command, "agent"), flags.seed};
+    options = {flags.name, OptionalProblemType(flags.problem_type), ComponentParameters(command, "agent"), flags.seed};
     connection = ConnectionOptionsFrom(flags.connection);
     proxies::AgentServer check(options);  // unknown names and bad parameters fail before connecting
   } catch (const std::exception& error) {
@@ -137,7 +134,7 @@ int ServeEnvironment(const ServeFlags& flags, const CLI::App& command) {
   proxies::ServeEnvironmentOptions options;
   client::ConnectionOptions connection;
   try {
-    options = {flags.name, ParseProblemType(flags.problem_type), ComponentParameters(command, "env"), flags.seed};
+    options = {flags.name, OptionalProblemType(flags.problem_type), ComponentParameters(command, "env"), flags.seed};
     connection = ConnectionOptionsFrom(flags.connection);
     proxies::MakeServedEnvironment(options);
   } catch (const std::exception& error) {
