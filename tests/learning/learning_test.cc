@@ -47,7 +47,61 @@ TEST(Learning, QLearningSolvesTheCichoszGrid) {
 
 // Episodes are cut at 500 steps, dotRL's default; the grid's random start (simple map).
 TEST(Learning, TabularActorCriticSolvesTheGrid) {
-  ExpectLearnsBeyondRandom({.agent = "actor-critic", .environment = "grid", .runs = 5, .episodes = 400, .last_episodes = 50});
+  ExpectLearnsBeyondRandom({.agent = "actor-critic", .environment = "grid", .parameters = {}, .runs = 5, .episodes = 400, .last_episodes = 50});
+}
+
+// Step sizes 0.003 for both networks (dotRL's 0.1 drives the actor, within a few hundred
+// episodes, to always pushing +5 N: the cart leaves the track at step 11, return -108, which
+// beats a random agent's -134 without swinging anything up). discount 0.95 and lambda 0.5 are the
+// defaults; episodes of 200 steps (20 s). Seen (seeds 1-5, 7 s in Release): mean return -145 at
+// episode 1, 18 at 750, 96 at 1500, 128 at 2250, 119 at 3000; last 300 episodes 122.5 ± 7.5
+// (115..131 per run), ~199 steps each: a mean height cos θ of 0.6 a step, so the pole is swung up
+// and kept above the horizontal most of the time; random -136.0 ± 1.3.
+TEST(Learning, NeuralActorCriticSwingsUpAndBalancesTheCartPole) {
+  ExpectLearnsBeyondRandom({.agent = "actor-critic",
+                            .environment = "cart-pole-swing-up",
+                            .parameters = {{"agent.a_step_size", "0.003"},
+                                           {"agent.v_step_size", "0.003"},
+                                           {"experiment.steps_per_episode", "200"}},
+                            .runs = 5,
+                            .episodes = 3000,
+                            .last_episodes = 300});
+}
+
+// Reward -1 a step, so the return is minus the episode's length. Small actor steps (0.003, critic
+// 0.01) and discount 0.99 (a horizon of ~100 steps; 0.95's ~20 cannot see the goal from the
+// valley); with dotRL's 0.1 the actor settles on one action and never reaches the goal again.
+// Episodes are cut at 5000 steps, so even the first ones (and a random agent's) reach the goal
+// now and then. Seen (seeds 1-5, 4 s): mean return -2986 at episode 1, -2125 at 50, -1578 at 100,
+// -1230 at 150; last 20 episodes -1625 ± 227 (-1438..-1927 per run); random -4947 ± 51 (most of its
+// episodes hit the limit).
+TEST(Learning, NeuralActorCriticDrivesTheMountainCarToTheGoal) {
+  ExpectLearnsBeyondRandom({.agent = "actor-critic",
+                            .environment = "mountain-car",
+                            .parameters = {{"agent.a_step_size", "0.003"},
+                                           {"agent.v_step_size", "0.01"},
+                                           {"agent.discount", "0.99"},
+                                           {"experiment.steps_per_episode", "5000"}},
+                            .runs = 5,
+                            .episodes = 200,
+                            .last_episodes = 20});
+}
+
+// Both step sizes 0.001 (dotRL's 0.003 learns, then crashes the arm again in some runs: seeds
+// 1-5 after 500 episodes ranged from -120 to +40); the other parameters are the defaults (discount
+// 0.95, exploration noise 2 in the policy's units), episodes of 100 steps (5 s). Seen (seeds 1-5,
+// 2 s): mean return -122 at episode 1, -62 at 125, 8 at 250, 71 at 375, 51 at 500; last 50 episodes
+// 46.9 ± 25.6 (23..70 per run, ~98 steps each: the arm no longer hits the rig); random -102.0 ± 1.3,
+// crashing after ~13 steps.
+TEST(Learning, GaussianActorCriticLiftsTheWeightWithoutCrashing) {
+  ExpectLearnsBeyondRandom({.agent = "actor-critic",
+                            .environment = "robot-weightlifting",
+                            .parameters = {{"agent.actor_step_size", "0.001"},
+                                           {"agent.critic_step_size", "0.001"},
+                                           {"experiment.steps_per_episode", "100"}},
+                            .runs = 5,
+                            .episodes = 500,
+                            .last_episodes = 50});
 }
 
 }  // namespace
