@@ -70,11 +70,12 @@ TEST(Learning, NeuralActorCriticSwingsUpAndBalancesTheCartPole) {
 
 // Reward -1 a step, so the return is minus the episode's length. Small actor steps (0.003, critic
 // 0.01) and discount 0.99 (a horizon of ~100 steps; 0.95's ~20 cannot see the goal from the
-// valley); with dotRL's 0.1 the actor settles on one action and never reaches the goal again.
-// Episodes are cut at 5000 steps, so even the first ones (and a random agent's) reach the goal
-// now and then. Seen (seeds 1-5, 4 s): mean return -2986 at episode 1, -2125 at 50, -1578 at 100,
-// -1230 at 150; last 20 episodes -1625 ± 227 (-1438..-1927 per run); random -4947 ± 51 (most of its
-// episodes hit the limit).
+// valley); with dotRL's 0.1 the actor settles on one action and never reaches the goal again, and
+// a sharper policy (radius 0.3, or max_theta 3) does the same. Episodes are cut at 5000 steps, so
+// even the first ones (and a random agent's) reach the goal now and then. 500 episodes: at 1000 one
+// run of five (seeds 1-5) fell back to ~4000 steps. Seen (seeds 1-5, 11 s in Release): mean return
+// -2986 at episode 1, -1937 at 125, -1287 at 250, -1134 at 375; last 50 episodes -982 ± 222
+// (-772..-1217 per run); random -4875 ± 82 (most of its episodes hit the limit). Seeds 6-10: -995.
 TEST(Learning, NeuralActorCriticDrivesTheMountainCarToTheGoal) {
   ExpectLearnsBeyondRandom({.agent = "actor-critic",
                             .environment = "mountain-car",
@@ -83,8 +84,8 @@ TEST(Learning, NeuralActorCriticDrivesTheMountainCarToTheGoal) {
                                            {"agent.discount", "0.99"},
                                            {"experiment.steps_per_episode", "5000"}},
                             .runs = 5,
-                            .episodes = 200,
-                            .last_episodes = 20});
+                            .episodes = 500,
+                            .last_episodes = 50});
 }
 
 // Both step sizes 0.001 (dotRL's 0.003 learns, then crashes the arm again in some runs: seeds
