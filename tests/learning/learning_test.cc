@@ -90,10 +90,11 @@ TEST(Learning, NeuralActorCriticDrivesTheMountainCarToTheGoal) {
 
 // Both step sizes 0.001 (dotRL's 0.003 learns, then crashes the arm again in some runs: seeds
 // 1-5 after 500 episodes ranged from -120 to +40); the other parameters are the defaults (discount
-// 0.95, exploration noise 2 in the policy's units), episodes of 100 steps (5 s). Seen (seeds 1-5,
-// 2 s): mean return -122 at episode 1, -62 at 125, 8 at 250, 71 at 375, 51 at 500; last 50 episodes
-// 46.9 ± 25.6 (23..70 per run, ~98 steps each: the arm no longer hits the rig); random -102.0 ± 1.3,
-// crashing after ~13 steps.
+// 0.95, exploration noise 2 in the policy's units), episodes of 100 steps (5 s). 800 episodes: at
+// 500 one run of seeds 6-10 still crashed (-84). Seen (seeds 1-5, 3 s in Release): mean return -122
+// at episode 1, -30 at 200, 20 at 400, 45 at 600, 53 at 800; last 80 episodes 80.7 ± 68.1 (20..163
+// per run, ~97 steps each: the arm no longer hits the rig); random -101.6 ± 1.7, crashing after ~13
+// steps. Seeds 6-10: 74.
 TEST(Learning, GaussianActorCriticLiftsTheWeightWithoutCrashing) {
   ExpectLearnsBeyondRandom({.agent = "actor-critic",
                             .environment = "robot-weightlifting",
@@ -101,8 +102,8 @@ TEST(Learning, GaussianActorCriticLiftsTheWeightWithoutCrashing) {
                                            {"agent.critic_step_size", "0.001"},
                                            {"experiment.steps_per_episode", "100"}},
                             .runs = 5,
-                            .episodes = 500,
-                            .last_episodes = 50});
+                            .episodes = 800,
+                            .last_episodes = 80});
 }
 
 }  // namespace
