@@ -55,8 +55,10 @@ TEST(Learning, TabularActorCriticSolvesTheGrid) {
 // beats a random agent's -134 without swinging anything up). discount 0.95 and lambda 0.5 are the
 // defaults; episodes of 200 steps (20 s). Seen (seeds 1-5, 7 s in Release): mean return -145 at
 // episode 1, 18 at 750, 96 at 1500, 128 at 2250, 119 at 3000; last 300 episodes 122.5 ± 7.5
-// (115..131 per run), ~199 steps each: a mean height cos θ of 0.6 a step, so the pole is swung up
-// and kept above the horizontal most of the time; random -136.0 ± 1.3.
+// (115..131 per run), ~199 steps each; random -136.0 ± 1.3. It is swing-up and balance: in seed 1's
+// last 300 episodes (env.pole_angle reported every step) the pole is first within 26° of upright
+// at step 26 (median), 71 % of all steps are within 26°, and the median longest such stretch is
+// 114 steps (11 s).
 TEST(Learning, NeuralActorCriticSwingsUpAndBalancesTheCartPole) {
   ExpectLearnsBeyondRandom({.agent = "actor-critic",
                             .environment = "cart-pole-swing-up",
