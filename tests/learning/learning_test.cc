@@ -47,10 +47,11 @@ TEST(Learning, QLearningSolvesTheCichoszGrid) {
 
 // Episodes are cut at 500 steps, dotRL's default; the grid's random start (simple map).
 TEST(Learning, TabularActorCriticSolvesTheGrid) {
-  ExpectLearnsBeyondRandom({.agent = "actor-critic", .environment = "grid", .parameters = {}, .runs = 5, .episodes = 400, .last_episodes = 50});
+  ExpectLearnsBeyondRandom(
+      {.agent = "actor-critic", .environment = "grid", .parameters = {}, .runs = 5, .episodes = 400, .last_episodes = 50});
 }
 
-// Step sizes 0.003 for both networks (dotRL's 0.1 drives the actor, within a few hundred
+// Step sizes 0.003 for both networks (the defaults, dotRL's 0.1, drive the actor, within a few hundred
 // episodes, to always pushing +5 N: the cart leaves the track at step 11, return -108, which
 // beats a random agent's -134 without swinging anything up). discount 0.95 and lambda 0.5 are the
 // defaults; episodes of 200 steps (20 s). Seen (seeds 1-5, 7 s in Release): mean return -145 at
@@ -72,8 +73,8 @@ TEST(Learning, NeuralActorCriticSwingsUpAndBalancesTheCartPole) {
 
 // Reward -1 a step, so the return is minus the episode's length. Small actor steps (0.003, critic
 // 0.01) and discount 0.99 (a horizon of ~100 steps; 0.95's ~20 cannot see the goal from the
-// valley); with dotRL's 0.1 the actor settles on one action and never reaches the goal again, and
-// a sharper policy (radius 0.3, or max_theta 3) does the same. Episodes are cut at 5000 steps, so
+// valley); with the defaults (0.1 steps, discount 0.95) no run reaches the goal after its first
+// episode, and a sharper policy (radius 0.3, or max_theta 3) fails likewise. Episodes are cut at 5000 steps, so
 // even the first ones (and a random agent's) reach the goal now and then. 500 episodes: at 1000 one
 // run of five (seeds 1-5) fell back to ~4000 steps. Seen (seeds 1-5, 11 s in Release): mean return
 // -2986 at episode 1, -1937 at 125, -1287 at 250, -1134 at 375; last 50 episodes -982 ± 222
@@ -90,7 +91,7 @@ TEST(Learning, NeuralActorCriticDrivesTheMountainCarToTheGoal) {
                             .last_episodes = 50});
 }
 
-// Both step sizes 0.001 (dotRL's 0.003 learns, then crashes the arm again in some runs: seeds
+// Both step sizes 0.001 (the defaults, dotRL's 0.003, learn, then crashes the arm again in some runs: seeds
 // 1-5 after 500 episodes ranged from -120 to +40); the other parameters are the defaults (discount
 // 0.95, exploration noise 2 in the policy's units), episodes of 100 steps (5 s). 800 episodes: at
 // 500 one run of seeds 6-10 still crashed (-84). Seen (seeds 1-5, 3 s in Release): mean return -122
