@@ -121,6 +121,30 @@ TEST(CheckAgent, ServeAgentRandomPassesWithAnIntTaskSpec) {
   ExpectRow(run, "extreme doubles in observations", "SKIP", "no double observations");
 }
 
+// The neural actor-critics served for continuous task specs: their inputs are normalised by the
+// observation bounds (the spec gives no averages), and every nominal check passes.
+TEST(CheckAgent, ServedNeuralActorCriticPassesWithAContinuousStateTaskSpec) {
+  const CheckRun run = RunCheck(
+      "agent",
+      {"--task-spec", "VERSION RL-Glue-3.0 PROBLEMTYPE episodic DISCOUNTFACTOR 0.95 OBSERVATIONS DOUBLES (-2.4 2.4) "
+                      "(-10 10) (-1 1) ACTIONS INTS (0 3) REWARDS (-1 1) EXTRA rlbridge check"},
+      [](std::uint16_t port) { return Rlbridge({"serve-agent", "actor-critic"}, port); });
+  ExpectNoFailure(run);
+  ExpectRow(run, "agent_init", "PASS", "");
+  ExpectRow(run, "extreme doubles in observations", "PASS", "");
+}
+
+TEST(CheckAgent, ServedGaussianActorCriticPassesWithAContinuousTaskSpec) {
+  const CheckRun run = RunCheck(
+      "agent",
+      {"--task-spec", "VERSION RL-Glue-3.0 PROBLEMTYPE episodic DISCOUNTFACTOR 0.95 OBSERVATIONS DOUBLES (-3.2 3.2) "
+                      "(-8 8) ACTIONS DOUBLES (-50 50) (-2 2) REWARDS (-100 10) EXTRA rlbridge check"},
+      [](std::uint16_t port) { return Rlbridge({"serve-agent", "actor-critic"}, port); });
+  ExpectNoFailure(run);
+  ExpectRow(run, "agent_init", "PASS", "");
+  ExpectRow(run, "extreme doubles in observations", "PASS", "");
+}
+
 TEST(CheckEnvironment, ServeEnvGridPasses) {
   const CheckRun run = RunCheck("environment", {}, [](std::uint16_t port) { return Rlbridge({"serve-env", "grid"}, port); });
   ExpectNoFailure(run);

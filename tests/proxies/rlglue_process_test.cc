@@ -1,6 +1,7 @@
-// The rlglue proxies in the real `rlbridge run`, each facing the independent Python RL-Glue peer
-// (tests/python/rlglue_peer.py) as a separate process: a native agent learning a remote chain, and a
-// remote agent learning the native grid. Readiness is the proxy's printed port line, never a sleep.
+// The rlglue proxies in the real `rlbridge run`, each facing a separate process: the independent
+// Python RL-Glue peer (tests/python/rlglue_peer.py) — a native agent learning a remote chain, a
+// remote agent learning the native grid — and our own served continuous components, whose runs
+// through a proxy must equal the native runs to the last bit ((double, int) and (double, double)). Readiness is the proxy's printed port line, never a sleep.
 #include <sys/wait.h>
 
 #include <chrono>
@@ -68,6 +69,13 @@ std::filesystem::path TempCsv(const std::string& name) {
   return path;
 }
 
+constexpr const char* kLengthsAndReturns = "file=r.csv,every=episode,columns=episode;episode_length;episode_return";
+
+std::string ReadWhole(const std::filesystem::path& path) {
+  std::ifstream file(path);
+  return {std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
+}
+
 TEST(RLGlueProcessTest, NativeQLearningLearnsTheRemotePythonChain) {
   const std::filesystem::path csv = TempCsv("rlglue_process_chain.csv");
   // Greedy (epsilon 0): the zero-initialised table is optimistic for -1 rewards, so the agent
@@ -115,6 +123,63 @@ TEST(RLGlueProcessTest, RemotePythonTabularQAgentRunsTheNativeGrid) {
   EXPECT_THAT(returns, ::testing::Each(::testing::AllOf(::testing::Le(-19.0), ::testing::Ge(-300.0))));
   // The goal was reached at least once (a -300 episode was cut off at the step limit).
   EXPECT_THAT(returns, ::testing::Contains(::testing::Gt(-300.0)));
+}
+
+// The episode lengths and returns of `rlbridge run ... --seed 3 --episodes 3 --max-steps 50` into a
+// fresh folder, the native experiment without proxies.
+std::string NativeReturns(const std::string& environment, const std::string& agent, const std::string& folder) {
+  const std::filesystem::path out = std::filesystem::path(::testing::TempDir()) / folder;
+  std::filesystem::remove_all(out);
+  ChildProcess run = StartRlbridge({"run", "--env", environment, "--agent", agent, "--seed", "3", "--episodes", "3",
+                                    "--max-steps", "50", "--out", out.string(), "--report", kLengthsAndReturns});
+  run.ForwardStdoutToStderr();
+  const std::optional<int> status = run.WaitForExit(kRunWait);
+  EXPECT_TRUE(ExitedWithZero(status)) << "native rlbridge run " << Describe(status);
+  return ReadWhole(out / "r.csv");
+}
+
+// The same experiment with one side behind an rlglue proxy and served by `rlbridge serve-*` with the
+// same seed, so both runs draw the same numbers: any double lost or rounded on the wire shows as a
+// different return.
+std::string ProxiedReturns(const std::vector<std::string>& proxied_run, const std::string& proxy_role,
+                           const std::vector<std::string>& serve, const std::string& folder) {
+  const std::filesystem::path out = std::filesystem::path(::testing::TempDir()) / folder;
+  std::filesystem::remove_all(out);
+  std::vector<std::string> arguments = proxied_run;
+  arguments.insert(arguments.end(), {"--seed", "3", "--episodes", "3", "--max-steps", "50", "--out", out.string(),
+                                     "--report", kLengthsAndReturns});
+  ChildProcess run = StartRlbridge(arguments);
+  const std::string port = WaitForProxyPort(run, proxy_role);
+  EXPECT_NE(port, "") << "rlbridge run printed no proxy port";
+  if (port.empty()) return "";
+  run.ForwardStdoutToStderr();
+  std::vector<std::string> served{RlbridgeBinary()};
+  served.insert(served.end(), serve.begin(), serve.end());
+  served.insert(served.end(), {"--port", port, "--seed", "3"});
+  ChildProcess remote(served);
+  const std::optional<int> run_status = run.WaitForExit(kRunWait);
+  const std::optional<int> remote_status = remote.WaitForExit(kRunWait);
+  EXPECT_TRUE(ExitedWithZero(run_status)) << "proxied rlbridge run " << Describe(run_status);
+  EXPECT_TRUE(ExitedWithZero(remote_status)) << "rlbridge " << serve.front() << " " << Describe(remote_status);
+  return ReadWhole(out / "r.csv");
+}
+
+TEST(RLGlueProcessTest, NeuralActorCriticOnAServedCartPoleThroughTheEnvironmentProxyEqualsTheNativeRun) {
+  const std::string native = NativeReturns("cart-pole-swing-up", "actor-critic", "native_cart_pole");
+  const std::string proxied = ProxiedReturns({"run", "--env", "rlglue", "--env.port", "0", "--agent", "actor-critic",
+                                              "--problem-type", "double-int"},
+                                             "environment", {"serve-env", "cart-pole-swing-up"}, "proxied_cart_pole");
+  ASSERT_THAT(native, ::testing::StartsWith("episode,episode_length,episode_return\n1,"));
+  EXPECT_EQ(proxied, native);
+}
+
+TEST(RLGlueProcessTest, ServedGaussianActorCriticThroughTheAgentProxyLiftsTheNativeWeightAsTheNativeRunDoes) {
+  const std::string native = NativeReturns("robot-weightlifting", "actor-critic", "native_weightlifting");
+  const std::string proxied = ProxiedReturns({"run", "--env", "robot-weightlifting", "--agent", "rlglue", "--agent.port",
+                                              "0", "--problem-type", "double-double"},
+                                             "agent", {"serve-agent", "actor-critic"}, "proxied_weightlifting");
+  ASSERT_THAT(native, ::testing::StartsWith("episode,episode_length,episode_return\n1,"));
+  EXPECT_EQ(proxied, native);
 }
 
 }  // namespace

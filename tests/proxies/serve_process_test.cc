@@ -152,6 +152,31 @@ TEST(ServeProcesses, PythonTabularQAgentImprovesOnTheServedGrid) {
   for (const Episode& episode : episodes) EXPECT_LE(episode.episode_return, -19);  // no path beats the shortest
 }
 
+// (double state, double action) over the wire: the Python peer's random agent draws its torques
+// from the task spec's ACTIONS DOUBLES bounds of the served weightlifting arm.
+TEST(ServeProcesses, PythonRandomAgentLiftsTheServedContinuousWeightlifting) {
+  CoreProcess core;
+  const std::string port = std::to_string(core.port());
+  ChildProcess environment({RlbridgeBinary(), "serve-env", "robot-weightlifting", "--port", port});
+  ChildProcess agent({RLBRIDGE_PYTHON, RLBRIDGE_PYTHON_PEER, "agent", "--kind", "random", "--port", port, "--seed", "2"});
+  const std::filesystem::path report = FreshTempFile("serve_python_weightlifting.csv");
+  ChildProcess experiment({RlbridgeBinary(), "experiment", "--port", port, "--episodes", "5", "--max-steps", "100",
+                           "--report", "file=" + report.string()});
+  const std::vector<Episode> episodes = ReadEpisodes(experiment);
+  ExpectCleanExit(experiment, "experiment");
+  ExpectCleanExit(agent, "python agent");
+  ExpectCleanExit(environment, "serve-env");
+
+  ASSERT_EQ(episodes.size(), 5u);
+  for (const Episode& episode : episodes) {
+    EXPECT_GE(episode.steps, 1);
+    EXPECT_LE(episode.steps, 100);
+    // Each reward lies in the described range (-100, 10) (environments/robot_weightlifting.h).
+    EXPECT_GT(episode.episode_return, -100.0 * static_cast<double>(episode.steps));
+    EXPECT_LT(episode.episode_return, 10.0 * static_cast<double>(episode.steps));
+  }
+}
+
 TEST(ServeProcesses, ExperimentWithoutACoreExitsNonZeroSayingSo) {
   // A port nobody listens on: bind one, then close it.
   std::uint16_t unused_port = 0;
