@@ -266,6 +266,16 @@ TEST_F(CliRunTest, ListShowsComponentsParametersBoundsAndReportedValues) {
   EXPECT_THAT(out, HasSubstr("episode_return: sum of rewards of the last finished episode (once per episode)"));
 }
 
+TEST_F(CliRunTest, ListShowsTheWholeComponentLibraryAndSaysWhatIsLeftOut) {
+  ASSERT_EQ(Run({"list"}).exit_code, 0);
+  const std::string out = File("stdout.txt");
+  for (const char* name : {"cart-pole-swing-up:", "acrobot:", "kimura-robot:", "mountain-car:", "continuous-labyrinth:",
+                           "robot-weightlifting:", "triple-inverted-pendulum:", "actor-critic: neural actor-critic with a Gaussian policy"})
+    EXPECT_THAT(out, HasSubstr(name));
+  ASSERT_EQ(Run({"list", "--help"}).exit_code, 0);
+  EXPECT_THAT(File("stdout.txt"), HasSubstr("Pinball (a port of GPL-3 code"));
+}
+
 TEST_F(CliRunTest, RunHelpDocumentsTheReportGrammarAndTheConfigSchema) {
   ASSERT_EQ(Run({"run", "--help"}).exit_code, 0);
   const std::string out = File("stdout.txt");

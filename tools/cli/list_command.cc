@@ -98,6 +98,10 @@ int List() {
 void AddListCommand(CLI::App& root, int& exit_code) {
   CLI::App* command =
       root.add_subcommand("list", "list agents and environments by problem type, with parameters and reported values");
+  command->footer(
+      "Names that exist for several problem types (random, rlglue, actor-critic) are listed under each.\n"
+      "Not here: dotRL's Pinball (a port of GPL-3 code, kept out of this BSD-3 tree), and Half-Cheetah and\n"
+      "Octopus (a later issue).");
   command->callback([&exit_code] { exit_code = List(); });
 }
 
