@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "core/experiment_runner.h"
+#include "tests/support/allocation_window.h"
 #include "tests/support/counting_allocator.h"
 
 #if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
@@ -24,24 +25,7 @@ extern "C" void* malloc(std::size_t size) {
 namespace rlbridge {
 namespace {
 
-// Counts allocations from warm-up step `from` to step `to`.
-class AllocationWindow final : public ExperimentObserver {
- public:
-  AllocationWindow(const ReportedValues& values, long from, long to)
-      : total_steps_(values.Find("total_steps")), from_(from), to_(to) {}
-  void StepDone() override {
-    const long step = static_cast<long>(*total_steps_->read());
-    if (step == from_) counting_.emplace();
-    if (step == to_) count_ = counting_->Count(), counting_.reset();
-  }
-  long count() const { return count_; }
-
- private:
-  const ReportedValue* total_steps_;
-  long from_, to_;
-  std::optional<testing::CountAllocations> counting_;
-  long count_ = -1;
-};
+using testing::AllocationWindow;
 
 long AllocationsInWarmSteps(const char* environment, std::vector<std::pair<std::string, std::string>> parameters) {
   parameters.insert(parameters.end(), {{"experiment.episodes", "0"},
@@ -53,7 +37,7 @@ long AllocationsInWarmSteps(const char* environment, std::vector<std::pair<std::
   ExperimentObserver* observers[] = {&window};
   RunResult result = experiment->Run(observers);
   EXPECT_EQ(result.outcome, RunResult::Outcome::kCompleted) << result.error;
-  return window.count();
+  return window.Count();
 }
 
 TEST(ActorCriticAllocationTest, TabularActorCriticOnTheGridAllocatesNothingPerStep) {

@@ -6,29 +6,13 @@
 #include <vector>
 
 #include "core/experiment_runner.h"
+#include "tests/support/allocation_window.h"
 #include "tests/support/counting_allocator.h"
-
 
 namespace rlbridge {
 namespace {
 
-// Counts allocations between warm-up step `from` and step `to` (episode boundaries included).
-class AllocationWindow final : public ExperimentObserver {
- public:
-  AllocationWindow(const ReportedValues& values, long from, long to)
-      : total_steps_(values.Find("total_steps")), from_(from), to_(to) {}
-  void StepDone() override {
-    const long step = static_cast<long>(*total_steps_->read());
-    if (step == from_) counting_.Open();
-    if (step == to_) counting_.Close();
-  }
-  long Count() { return counting_.Count(); }
-
- private:
-  const ReportedValue* total_steps_;
-  long from_, to_;
-  testing::CountingWindow counting_;
-};
+using testing::AllocationWindow;
 
 long AllocationsInWarmSteps(const char* agent, const char* presentation_steps) {
   auto experiment = MakeExperiment(agent, "grid",

@@ -16,32 +16,15 @@
 #include "tests/proxies/proxy_test_components.h"
 #include "tests/proxies/remote_scripts.h"
 #include "tests/proxies/scripted_remote.h"
+#include "tests/support/allocation_window.h"
 #include "tests/support/counting_allocator.h"
-
 
 namespace rlbridge::proxies {
 namespace {
 
 using testing::Corridor;
-
-// Counts the loop thread's allocations from warm step `from` to step `to`.
-class AllocationWindow final : public ExperimentObserver {
- public:
-  AllocationWindow(const ReportedValues& values, long from, long to)
-      : total_steps_(values.Find("total_steps")), from_(from), to_(to) {}
-  void StepDone() override {
-    const long step = static_cast<long>(*total_steps_->read());
-    if (step == from_) counting_.Open();
-    if (step == to_) counting_.Close();
-  }
-  long Count() { return counting_.Count(); }
-
- private:
-  const ReportedValue* total_steps_;
-  long from_, to_;
-  // The loop thread's allocations only: the scripted remote's thread may allocate as it likes.
-  rlbridge::testing::CountingWindow counting_{rlbridge::testing::Threads::kThisOne};
-};
+using rlbridge::testing::AllocationWindow;
+using rlbridge::testing::Threads;
 
 // A native agent that allocates nothing: always action 1.
 class StepRight final : public Agent<int, int> {
@@ -69,7 +52,7 @@ TEST(RLGlueAllocationTest, AgentProxyDoesNotAllocateInWarmSteps) {
   std::string task_spec;
   testing::ScriptedAgent remote(port, wire::Role::kAgent,
                                 [&](testing::ScriptedAgent& r) { testing::ServeAsAgent<int>(r, lines, task_spec); });
-  AllocationWindow window(*experiment.Source("experiment"), 500, 2500);
+  AllocationWindow window(*experiment.Source("experiment"), 500, 2500, Threads::kThisOne);
   ExperimentObserver* observers[] = {&window};
 
   const RunResult result = experiment.Run(observers);
@@ -98,7 +81,7 @@ TEST(RLGlueAllocationTest, EnvironmentProxyDoesNotAllocateInWarmSteps) {
   std::vector<std::string> lines;
   testing::ScriptedEnvironment remote(
       port, wire::Role::kEnvironment, [&](testing::ScriptedEnvironment& r) { testing::ServeAsEnvironment(r, lines, script); });
-  AllocationWindow window(*experiment.Source("experiment"), 500, 2500);
+  AllocationWindow window(*experiment.Source("experiment"), 500, 2500, Threads::kThisOne);
   ExperimentObserver* observers[] = {&window};
 
   const RunResult result = experiment.Run(observers);
