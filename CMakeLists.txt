@@ -10,6 +10,11 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# A developer's ccache, where there is one, makes rebuilds in fresh worktrees cheap; CI has none.
+find_program(RLBRIDGE_CCACHE ccache)
+if(RLBRIDGE_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${RLBRIDGE_CCACHE})
+endif()
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
@@ -43,6 +48,11 @@ endif()
 
 # Every header is included by its path from the repository root: "codec/wire/decoder.h".
 include_directories(${PROJECT_SOURCE_DIR})
+
+# The virtual environment of the Python side (tools/setup/python-venv.sh makes it, pinned by
+# python/requirements.txt): the Gymnasium and native-module tests run in it.
+set(RLBRIDGE_PYTHON_VENV "${CMAKE_BINARY_DIR}/venv" CACHE PATH "The Python venv with python/requirements.txt installed")
+set(RLBRIDGE_VENV_PYTHON "${RLBRIDGE_PYTHON_VENV}/bin/python")
 
 # Where the shared reference data lives (tests skip with a message when it is absent).
 set(RLBRIDGE_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder beside the checkout")
