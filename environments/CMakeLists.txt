@@ -4,6 +4,11 @@
 add_library(rlbridge_environments OBJECT
   acrobot.cc
   cart_pole_swing_up.cc
+  classic_acrobot.cc
+  classic_cart_pole.cc
+  classic_mountain_car.cc
+  classic_mountain_car_continuous.cc
+  classic_pendulum.cc
   coffee.cc
   continuous_labyrinth.cc
   double_inverted_pendulum.cc
@@ -25,3 +30,6 @@ target_link_libraries(rlbridge_environments PUBLIC rlbridge_core Eigen3::Eigen)
 # tinyxml2: the octopus arm's configuration is the benchmark's XML (environments/octopus/configuration.cc).
 find_package(tinyxml2 REQUIRED)
 target_link_libraries(rlbridge_environments PRIVATE tinyxml2::tinyxml2)
+# The Gymnasium classic-control five reproduce NumPy's arithmetic bit for bit: no a*b+c may become an FMA.
+set_source_files_properties(classic_acrobot.cc classic_cart_pole.cc classic_mountain_car.cc
+  classic_mountain_car_continuous.cc classic_pendulum.cc PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

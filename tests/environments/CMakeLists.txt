@@ -76,3 +76,17 @@ rlbridge_add_test(environments_paper_served_test
   LIBS nlohmann_json::nlohmann_json LABELS net)
 target_compile_definitions(environments_paper_served_test PRIVATE RLBRIDGE_BINARY="$<TARGET_FILE:rlbridge>")
 add_dependencies(environments_paper_served_test rlbridge)
+# ---- Gymnasium's classic control in C++ (helper classic, issue 18 §4).
+rlbridge_add_test(environments_classic_control_test SOURCES classic_control_test.cc
+  LIBS rlbridge_environments rlbridge_core LABELS unit)
+rlbridge_add_test(environments_classic_control_allocation_test SOURCES classic_control_allocation_test.cc
+  LIBS rlbridge_environments rlbridge_core LABELS unit)
+# The oracle: this harness steps the C++ environments from a plan, the Python test steps Gymnasium
+# itself (from the project venv) from the same states and seeds and compares every number.
+add_executable(classic_control_oracle classic_control_oracle.cc)
+target_link_libraries(classic_control_oracle PRIVATE rlbridge_environments)
+add_test(NAME environments_classic_control_oracle
+         COMMAND ${RLBRIDGE_VENV_PYTHON} -m unittest -v classic_control_oracle_test
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(environments_classic_control_oracle PROPERTIES LABELS "python"
+  ENVIRONMENT "RLBRIDGE_CLASSIC_ORACLE=$<TARGET_FILE:classic_control_oracle>")
