@@ -46,6 +46,8 @@ class CartPoleV1 final : public Environment<double, int> {
   // Test and tooling only (the oracle): sets [x, ẋ, θ, θ̇] as `env.unwrapped.state = ...` does, and
   // starts a fresh episode there. Throws std::invalid_argument for another length.
   void SetState(std::span<const double> state);
+  double X() const { return x_; }
+  double Theta() const { return theta_; }
 
  private:
   void Observe();

@@ -38,6 +38,8 @@ class MountainCarV0 final : public Environment<double, int> {
   // Test and tooling only (the oracle): sets [p, v] as `env.unwrapped.state = ...` does and starts a
   // fresh episode there. Throws std::invalid_argument for another length.
   void SetState(std::span<const double> state);
+  double Position() const { return position_; }
+  double Velocity() const { return velocity_; }
 
  private:
   void Observe();

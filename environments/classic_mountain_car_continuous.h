@@ -42,6 +42,8 @@ class MountainCarContinuousV0 final : public Environment<double, double> {
   // Test and tooling only (the oracle): sets a float64 [p, v] as `env.unwrapped.state =
   // np.array(...)` does and starts a fresh episode there. Throws std::invalid_argument for another length.
   void SetState(std::span<const double> state);
+  double Position() const { return position_; }
+  double Velocity() const { return velocity_; }
 
  private:
   void Observe();

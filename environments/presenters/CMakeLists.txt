@@ -4,6 +4,7 @@ add_library(rlbridge_presenters OBJECT
   acrobot_presenter.cc
   cart_pole_swing_up_presenter.cc
   cart_with_links.cc
+  classic_control_presenters.cc
   coffee_presenter.cc
   continuous_labyrinth_presenter.cc
   double_inverted_pendulum_presenter.cc

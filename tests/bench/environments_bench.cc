@@ -13,6 +13,11 @@
 #include "core/rng.h"
 #include "environments/acrobot.h"
 #include "environments/cart_pole_swing_up.h"
+#include "environments/classic_acrobot.h"
+#include "environments/classic_cart_pole.h"
+#include "environments/classic_mountain_car.h"
+#include "environments/classic_mountain_car_continuous.h"
+#include "environments/classic_pendulum.h"
 #include "environments/mountain_car.h"
 #include "environments/robot_weightlifting.h"
 
@@ -88,6 +93,49 @@ void RobotWeightliftingStep(benchmark::State& state, const std::string& setting)
 }
 BENCHMARK_CAPTURE(RobotWeightliftingStep, defaults, "");
 BENCHMARK_CAPTURE(RobotWeightliftingStep, dotrl, "integrator=dotrl");
+
+// Gymnasium's classic control (environments/classic_*.h), bit for bit Gymnasium's steps; compare
+// EnvPool's C++ steps of the same tasks. The continuous ones take actions uniform in 1.2 x their
+// bounds, so some are clipped.
+std::array<Action<double>, kActions> DoubleActions(double bound) {
+  std::mt19937 random(1);
+  std::uniform_real_distribution<double> value(-1.2 * bound, 1.2 * bound);
+  std::array<Action<double>, kActions> actions;
+  for (auto& action : actions) action = Action<double>{value(random)};
+  return actions;
+}
+
+void CartPoleV1Step(benchmark::State& state) {
+  CartPoleV1 env;
+  Run(state, env, IntActions(2));
+}
+BENCHMARK(CartPoleV1Step);
+
+void MountainCarV0Step(benchmark::State& state) {
+  MountainCarV0 env;
+  Run(state, env, IntActions(3));
+}
+BENCHMARK(MountainCarV0Step);
+
+void MountainCarContinuousV0Step(benchmark::State& state) {
+  MountainCarContinuousV0 env;
+  static const auto actions = DoubleActions(1.0);
+  Run(state, env, actions);
+}
+BENCHMARK(MountainCarContinuousV0Step);
+
+void AcrobotV1Step(benchmark::State& state) {
+  AcrobotV1 env;
+  Run(state, env, IntActions(3));
+}
+BENCHMARK(AcrobotV1Step);
+
+void PendulumV1Step(benchmark::State& state) {
+  PendulumV1 env;
+  static const auto actions = DoubleActions(2.0);
+  Run(state, env, actions);
+}
+BENCHMARK(PendulumV1Step);
 
 }  // namespace
 }  // namespace rlbridge

@@ -423,3 +423,25 @@ TEST_F(CliRunTest, TheConnectErrorDoesNotAssumeTheCoreIsOursAndRetriesAreQuiet) 
 }
 
 }  // namespace
+
+// ---- Gymnasium's classic control under its own ids (capitals and "-v1" in names, flags and folders).
+
+TEST_F(CliRunTest, GymnasiumCartPoleRunsUnderItsOwnIdIntoAFolderNamedAfterIt) {
+  const Finished finished = Run({"run", "--env", "CartPole-v1", "--agent", "random", "--episodes", "3",
+                                 "--env.gymnasium_seed", "0", "--max-steps", "500"});
+  ASSERT_EQ(finished.exit_code, 0) << finished.stderr_text;
+  const auto folders = Folders(directory_ / "runs");
+  ASSERT_EQ(folders.size(), 1u);
+  EXPECT_TRUE(std::regex_match(folders[0].filename().string(), std::regex(R"(CartPole-v1-random-\d{8}-\d{6}(-\d+)?)")))
+      << folders[0];
+  const auto lines = Lines(ReadAll(folders[0] / "episodes.csv"));
+  ASSERT_EQ(lines.size(), 4u);
+  // A random policy drops the pole within a few dozen steps, each paid 1 (the last one too).
+  const std::regex row(R"(\d+,(\d+),(\d+)(\.0+)?)");
+  std::smatch match;
+  ASSERT_TRUE(std::regex_match(lines[1], match, row)) << lines[1];
+  EXPECT_EQ(match[1], match[2]) << "the return of CartPole-v1 is its length";
+  ASSERT_EQ(Run({"list"}).exit_code, 0);
+  for (const char* name : {"CartPole-v1:", "MountainCar-v0:", "MountainCarContinuous-v0:", "Acrobot-v1:", "Pendulum-v1:"})
+    EXPECT_THAT(File("stdout.txt"), HasSubstr(name));
+}

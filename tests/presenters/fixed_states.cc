@@ -1,10 +1,16 @@
 #include "tests/presenters/fixed_states.h"
 
 #include <numbers>
+#include <vector>
 
 #include "core/rng.h"
 #include "environments/acrobot.h"
 #include "environments/cart_pole_swing_up.h"
+#include "environments/classic_acrobot.h"
+#include "environments/classic_cart_pole.h"
+#include "environments/classic_mountain_car.h"
+#include "environments/classic_mountain_car_continuous.h"
+#include "environments/classic_pendulum.h"
 #include "environments/coffee.h"
 #include "environments/continuous_labyrinth.h"
 #include "environments/double_inverted_pendulum.h"
@@ -85,6 +91,68 @@ std::vector<FixedState> FixedStates() {
          auto car = std::make_unique<MountainCar>();
          car->PlaceAt(0.2, 0.03);
          return car;
+       }},
+      // The Gymnasium classic-control five, placed with their test-only SetState.
+      {"CartPole-v1-upright", "CartPole-v1",
+       [] {
+         auto env = std::make_unique<CartPoleV1>();
+         env->SetState(std::vector<double>{0, 0, 0, 0});
+         return env;
+       }},
+      {"CartPole-v1-leaning", "CartPole-v1",
+       [] {
+         auto env = std::make_unique<CartPoleV1>();
+         env->SetState(std::vector<double>{1.2, 0, 0.15, 0});  // right of centre, 8.6° right of upright
+         return env;
+       }},
+      {"MountainCar-v0-valley", "MountainCar-v0",
+       [] {
+         auto env = std::make_unique<MountainCarV0>();
+         env->SetState(std::vector<double>{-kPi / 6, 0});
+         return env;
+       }},
+      {"MountainCar-v0-near-goal", "MountainCar-v0",
+       [] {
+         auto env = std::make_unique<MountainCarV0>();
+         env->SetState(std::vector<double>{0.4, 0.03});
+         return env;
+       }},
+      {"MountainCarContinuous-v0-start", "MountainCarContinuous-v0",
+       [] {
+         auto env = std::make_unique<MountainCarContinuousV0>();
+         env->SetState(std::vector<double>{-0.5, 0});
+         return env;
+       }},
+      {"MountainCarContinuous-v0-left-slope", "MountainCarContinuous-v0",
+       [] {
+         auto env = std::make_unique<MountainCarContinuousV0>();
+         env->SetState(std::vector<double>{-1.0, -0.02});
+         return env;
+       }},
+      {"Acrobot-v1-hanging", "Acrobot-v1",
+       [] {
+         auto env = std::make_unique<AcrobotV1>();
+         env->SetState(std::vector<double>{0, 0, 0, 0});
+         return env;
+       }},
+      {"Acrobot-v1-bent", "Acrobot-v1",
+       [] {
+         auto env = std::make_unique<AcrobotV1>();
+         env->SetState(std::vector<double>{kPi / 2, kPi / 4, 0, 0});  // link 1 level to the right, link 2 up 45°
+         return env;
+       }},
+      {"Pendulum-v1-upright", "Pendulum-v1",
+       [] {
+         auto env = std::make_unique<PendulumV1>();
+         env->SetState(std::vector<double>{0, 0});
+         return env;
+       }},
+      {"Pendulum-v1-pushed", "Pendulum-v1",
+       [] {
+         auto env = std::make_unique<PendulumV1>();
+         env->SetState(std::vector<double>{2.5, 1});
+         env->PerformAction(Action<double>{1.5});  // the last torque shows as an arc
+         return env;
        }},
       {"kimura-robot-start", "kimura-robot",
        [] {

@@ -28,7 +28,8 @@ INSTANTIATE_TEST_SUITE_P(Presenters, ReferenceImage, ::testing::ValuesIn(FixedSt
 TEST(Presenters, EveryEnvironmentOfTheLibraryHasOne) {
   for (const char* name : {"grid", "cart-pole-swing-up", "acrobot", "mountain-car", "kimura-robot",
                            "robot-weightlifting", "continuous-labyrinth", "triple-inverted-pendulum", "half-cheetah",
-                           "octopus", "double-inverted-pendulum", "coffee"})
+                           "octopus", "double-inverted-pendulum", "coffee", "CartPole-v1", "MountainCar-v0",
+                           "MountainCarContinuous-v0", "Acrobot-v1", "Pendulum-v1"})
     EXPECT_TRUE(HasPresenter(name)) << name;
 }
 
