@@ -44,6 +44,9 @@ TEST(ServedPaperEnvironment, DoubleInvertedPendulumSwingUpPassesTheBattery) {
   ExpectPassesTheBattery({"double-inverted-pendulum", "--env.task", "swing-up"}, "0 int, 6 double");
 }
 TEST(ServedPaperEnvironment, CoffeePassesTheBattery) { ExpectPassesTheBattery({"coffee"}, "1 int, 0 double"); }
+// Gymnasium's CartPole-v1 (environments/classic_cart_pole.h) through the same battery: its Task Spec
+// carries Gymnasium's infinite velocity bounds as NEGINF/POSINF.
+TEST(ServedClassicControl, CartPoleV1PassesTheBattery) { ExpectPassesTheBattery({"CartPole-v1"}, "0 int, 4 double"); }
 
 // `rlbridge list` names both, with their parameters and the papers they come from.
 TEST(ServedPaperEnvironment, ListShowsBothWithTheirParameters) {
