@@ -162,7 +162,8 @@ void PendulumV1Presenter::Draw(cairo_t* cr, double width, double height) {
   SetColour(cr, kRodColour);
   view.SetLineWidthPixels(kRodPixels);
   cairo_move_to(cr, 0, 0);
-  cairo_line_to(cr, length * std::sin(theta), length * std::cos(theta));
+  // Gymnasium's picture: positive θ (and positive torque) turn counter-clockwise.
+  cairo_line_to(cr, -length * std::sin(theta), length * std::cos(theta));
   cairo_stroke(cr);
 
   // The last torque as an arc around the pivot, its length proportional to |u| (a full half turn
