@@ -38,8 +38,9 @@ const ReportedValue& Bind(const ColumnSpec& column, const ReportSources& sources
 
 }  // namespace
 
-CsvReport::CsvReport(const ReportSpec& spec, const ReportSources& sources, std::filesystem::path path)
-    : path_(std::move(path)), trigger_(spec.trigger) {
+CsvReport::CsvReport(const ReportSpec& spec, const ReportSources& sources, std::filesystem::path path,
+                     Clock::time_point (*now)())
+    : path_(std::move(path)), trigger_(spec.trigger), now_(now) {
   for (const ColumnSpec& column : spec.columns) {
     const ReportedValue& value = Bind(column, sources);
     columns_.push_back({&value, column.accumulator, value.cadence == ValueCadence::kEpisode, {}});
@@ -49,14 +50,27 @@ CsvReport::CsvReport(const ReportSpec& spec, const ReportSources& sources, std::
   if (!file_) throw std::runtime_error("report " + path_.string() + ": cannot create file: " + std::strerror(errno));
 }
 
+CsvReport::~CsvReport() {
+  try {
+    if (file_.is_open()) Flush();
+  } catch (const std::exception&) {  // a destructor cannot report it; ExperimentEnded would have
+  }
+}
+
 void CsvReport::ExperimentStarted() {
   for (Column& column : columns_) column.window.Reset();
-  WriteLine(header_);
+  pending_ += header_;
+  pending_ += '\n';
+  Flush();  // the header at once, so a reader sees the columns before the first second is over
 }
 
 void CsvReport::StepDone() {
   SampleColumns(false);
   if (trigger_.StepDone()) WriteRow();
+  if (--steps_until_clock_read_ == 0) {
+    steps_until_clock_read_ = kStepsBetweenClockReads;
+    if (!pending_.empty()) FlushIfDue();
+  }
 }
 
 void CsvReport::EpisodeEnded() {
@@ -67,6 +81,7 @@ void CsvReport::EpisodeEnded() {
 void CsvReport::ExperimentEnded() {
   if (!file_.is_open()) return;  // already ended
   if (trigger_.ExperimentEnded()) WriteRow();
+  Flush();
   file_.close();
 }
 
@@ -77,23 +92,32 @@ void CsvReport::SampleColumns(bool at_episode_end) {
 }
 
 void CsvReport::WriteRow() {
-  std::string line;
   for (std::size_t i = 0; i < columns_.size(); ++i) {
     Column& column = columns_[i];
     const auto cell = column.accumulator == Accumulator::kCurrent ? column.value->read()
                                                                   : column.window.Statistic(column.accumulator);
-    line += (i ? "," : "") + FormatCell(cell);
+    if (i) pending_ += ',';
+    AppendCell(pending_, cell);
     column.window.Reset();
   }
-  WriteLine(line);
+  pending_ += '\n';
   trigger_.RowWritten();
   ++rows_written_;
+  FlushIfDue();
 }
 
-void CsvReport::WriteLine(const std::string& line) {
-  // One write and a flush per line: a reader (or a run stopped by a signal) sees whole rows only.
-  file_ << line << '\n';
+void CsvReport::FlushIfDue() {
+  if (now_() - last_flush_ >= kFlushInterval) Flush();
+}
+
+void CsvReport::Flush() {
+  // The buffer holds whole rows only, written with one write and a flush: a reader (or a run
+  // killed between two flushes) sees whole rows only.
+  last_flush_ = now_();
+  if (pending_.empty()) return;
+  file_.write(pending_.data(), static_cast<std::streamsize>(pending_.size()));
   file_.flush();
+  pending_.clear();  // keeps its capacity: no allocation per row once the buffer has grown
   if (!file_) throw std::runtime_error("report " + path_.string() + ": write failed: " + std::strerror(errno));
 }
 

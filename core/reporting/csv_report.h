@@ -1,8 +1,13 @@
-// One report file: a CSV header row at the start, then one row each time the trigger fires, each
-// row flushed as it is written so the file holds whole rows whenever the run stops (Ctrl-C
-// included). It is an ExperimentObserver: the loop calls it on its own thread.
+// One report file: a CSV header row at the start, then one row each time the trigger fires. Rows
+// collect in a buffer that goes to the file as whole rows once a second has passed since the last
+// write (looked at on each row and every kStepsBetweenClockReads steps), at ExperimentEnded and
+// when the report is destroyed: a run stopped by SIGINT or SIGTERM (which end the experiment) or
+// by an error keeps every row, a killed one (SIGKILL, a crash) all but about the last second's, and
+// a run with short episodes does not pay a write and a flush per row. It is an
+// ExperimentObserver: the loop calls it on its own thread.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -28,10 +33,22 @@ struct ReportSources {
 
 class CsvReport final : public ExperimentObserver {
  public:
+  using Clock = std::chrono::steady_clock;
+  // How old the oldest buffered row may get before it is written out.
+  static constexpr Clock::duration kFlushInterval = std::chrono::seconds(1);
+  // Reading the clock costs about as much as a grid step, so a step reads it only this often.
+  static constexpr int kStepsBetweenClockReads = 64;
+
   // Binds every column to its value, throwing ReportSpecError that lists the valid values when a
   // name is unknown, then creates (truncates) `path`, throwing std::runtime_error if it cannot.
   // `sources` must outlive the report.
-  CsvReport(const ReportSpec& spec, const ReportSources& sources, std::filesystem::path path);
+  // `now` is the clock (a test's own).
+  CsvReport(const ReportSpec& spec, const ReportSources& sources, std::filesystem::path path,
+            Clock::time_point (*now)() = &Clock::now);
+  // Writes what is still buffered (an experiment that ended by an exception); errors are dropped.
+  ~CsvReport() override;
+  CsvReport(const CsvReport&) = delete;
+  CsvReport& operator=(const CsvReport&) = delete;
 
   void ExperimentStarted() override;
   void StepDone() override;
@@ -39,6 +56,7 @@ class CsvReport final : public ExperimentObserver {
   void ExperimentEnded() override;
 
   const std::filesystem::path& path() const { return path_; }
+  // Rows made so far, buffered or on disk.
   std::int64_t rows_written() const { return rows_written_; }
 
  private:
@@ -53,7 +71,8 @@ class CsvReport final : public ExperimentObserver {
 
   void SampleColumns(bool at_episode_end);
   void WriteRow();
-  void WriteLine(const std::string& line);
+  void FlushIfDue();
+  void Flush();
 
   std::filesystem::path path_;
   std::ofstream file_;
@@ -61,6 +80,10 @@ class CsvReport final : public ExperimentObserver {
   std::string header_;
   std::vector<Column> columns_;
   std::int64_t rows_written_ = 0;
+  std::string pending_;  // whole rows, each ending in '\n', not yet in the file
+  Clock::time_point (*now_)();
+  Clock::time_point last_flush_{};
+  int steps_until_clock_read_ = kStepsBetweenClockReads;
 };
 
 }  // namespace rlbridge

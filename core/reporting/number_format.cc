@@ -14,4 +14,11 @@ std::string FormatShortest(double value) {
 
 std::string FormatCell(std::optional<double> value) { return value ? FormatShortest(*value) : std::string(); }
 
+void AppendCell(std::string& out, std::optional<double> value) {
+  if (!value) return;
+  std::array<char, 32> buffer{};
+  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), *value);
+  out.append(buffer.data(), result.ptr);
+}
+
 }  // namespace rlbridge

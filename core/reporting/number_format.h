@@ -12,5 +12,7 @@ std::string FormatShortest(double value);
 
 // A CSV cell: the shortest spelling, or the empty string for "no value" (std::nullopt).
 std::string FormatCell(std::optional<double> value);
+// The same cell appended to `out`, without a string of its own.
+void AppendCell(std::string& out, std::optional<double> value);
 
 }  // namespace rlbridge

@@ -316,20 +316,67 @@ TEST_F(CsvReportTest, ExperimentTriggerWritesOneRowAtTheEnd) {
   EXPECT_THAT(ReadLines(path), ElementsAre("episode,reward:sum", "3,3"));
 }
 
-TEST_F(CsvReportTest, EachRowIsOnDiskAsSoonAsItsTriggerFires) {
+// The report's clock in the buffering tests: moved by hand.
+CsvReport::Clock::time_point test_now{};
+CsvReport::Clock::time_point TestNow() { return test_now; }
+
+TEST_F(CsvReportTest, RowsAreBufferedAndReachTheFileAsWholeRowsOnceASecondHasPassed) {
   const auto path = directory_ / "r.csv";
-  CsvReport report(ParseReportSpec("file=r.csv,columns=episode;episode_return"), values_.Sources(), path);
+  test_now = {};
+  CsvReport report(ParseReportSpec("file=r.csv,columns=episode;episode_return"), values_.Sources(), path, &TestNow);
   report.ExperimentStarted();
-  EXPECT_EQ(ReadAll(path), "episode,episode_return\n");
+  EXPECT_EQ(ReadAll(path), "episode,episode_return\n") << "the header is written at once";
   Step(report, 2, {});
   EndEpisode(report);
-  // The report object is alive and the experiment not ended: the row must already be readable.
-  EXPECT_EQ(ReadAll(path), "episode,episode_return\n1,2\n");
   Step(report, 5, {});
-  EXPECT_EQ(ReadAll(path), "episode,episode_return\n1,2\n") << "no partial row before the trigger";
   EndEpisode(report);
-  EXPECT_EQ(ReadAll(path), "episode,episode_return\n1,2\n2,5\n");
   EXPECT_EQ(report.rows_written(), 2);
+  EXPECT_EQ(ReadAll(path), "episode,episode_return\n") << "rows wait in the buffer, not a write per row";
+  test_now += std::chrono::milliseconds(999);
+  Step(report, 1, {});
+  EndEpisode(report);
+  EXPECT_EQ(ReadAll(path), "episode,episode_return\n") << "written before a second had passed";
+  test_now += std::chrono::milliseconds(1);
+  Step(report, 4, {});
+  EndEpisode(report);  // a row written a second after the last write takes everything with it
+  EXPECT_EQ(ReadAll(path), "episode,episode_return\n1,2\n2,5\n3,1\n4,4\n");
+  report.ExperimentEnded();
+}
+
+TEST_F(CsvReportTest, ABufferedRowIsWrittenBySteppingAfterASecondEvenWhenNoRowFollows) {
+  const auto path = directory_ / "r.csv";
+  test_now = {};
+  CsvReport report(ParseReportSpec("file=r.csv,columns=episode"), values_.Sources(), path, &TestNow);
+  report.ExperimentStarted();
+  Step(report, 1, {});
+  EndEpisode(report);
+  test_now += CsvReport::kFlushInterval;
+  for (int i = 0; i < CsvReport::kStepsBetweenClockReads - 2; ++i) Step(report, 0, {});
+  EXPECT_EQ(ReadAll(path), "episode\n") << "the clock is read only every kStepsBetweenClockReads steps";
+  Step(report, 0, {});  // the 64th step since the report started
+  EXPECT_EQ(ReadAll(path), "episode\n1\n") << "a long episode after a row keeps it in memory";
+  report.ExperimentEnded();
+}
+
+TEST_F(CsvReportTest, EndingTheExperimentOrDestroyingTheReportWritesEveryBufferedRow) {
+  test_now = {};
+  const auto ended = directory_ / "ended.csv", destroyed = directory_ / "destroyed.csv";
+  {
+    CsvReport report(ParseReportSpec("file=ended.csv,columns=episode"), values_.Sources(), ended, &TestNow);
+    report.ExperimentStarted();
+    Step(report, 1, {});
+    EndEpisode(report);
+    report.ExperimentEnded();
+    EXPECT_EQ(ReadAll(ended), "episode\n1\n");
+  }
+  {
+    CsvReport report(ParseReportSpec("file=destroyed.csv,columns=episode"), values_.Sources(), destroyed, &TestNow);
+    report.ExperimentStarted();
+    Step(report, 1, {});
+    EndEpisode(report);
+    EXPECT_EQ(ReadAll(destroyed), "episode\n");
+  }  // an experiment that threw never ends its observers
+  EXPECT_EQ(ReadAll(destroyed), "episode\n2\n");
 }
 
 TEST_F(CsvReportTest, UnknownValueNamesTheSourceAndListsItsValues) {

@@ -226,6 +226,87 @@ TEST_F(CliRunTest, SigtermStopsTheSameWayAndExits143) {
   ExpectEveryLineComplete(File("long.csv"), 4);
 }
 
+// The episodes counted by each progress line on stderr so far ("episodes N, ... steps/s ...").
+std::vector<long> ProgressEpisodes(const std::string& stderr_text) {
+  static const std::regex kLine(R"(episodes (\d+))");
+  std::vector<long> counts;
+  for (const std::string& line : Lines(stderr_text)) {
+    std::smatch match;
+    if (std::regex_search(line, match, kLine)) counts.push_back(std::stol(match[1]));
+  }
+  return counts;
+}
+
+// The report's rows must be episodes 1, 2, ..., n, whole; returns n.
+long ExpectConsecutiveEpisodeRows(const std::string& text) {
+  const std::vector<std::string> lines = Lines(text);
+  EXPECT_FALSE(text.empty() || text.back() != '\n') << "the last row is cut";
+  EXPECT_FALSE(lines.empty());
+  if (lines.empty()) return 0;
+  EXPECT_EQ(lines[0], "episode");
+  for (std::size_t i = 1; i < lines.size(); ++i) EXPECT_EQ(lines[i], std::to_string(i)) << "row " << i;
+  return static_cast<long>(lines.size()) - 1;
+}
+
+class CliRunStopTest : public CliRunTest {
+ protected:
+  // Starts an unlimited grid run reporting each episode's number.
+  pid_t StartUnlimitedRun() {
+    return Start({"run", "--env", "grid", "--agent", "q-learning", "--episodes", "0", "--out", ".", "--report",
+                  "file=long.csv,every=episode,columns=episode"});
+  }
+
+  // Waits until `lines` progress lines (one a second) are on stderr and returns their counts;
+  // kills the run and fails if it exits first or 30 s pass.
+  std::vector<long> WaitForProgressLines(pid_t pid, std::size_t lines) {
+    for (int polls = 0; polls < 6000; ++polls) {
+      const std::vector<long> counts = ProgressEpisodes(File("stderr.txt"));
+      if (counts.size() >= lines) return counts;
+      int status = 0;
+      if (waitpid(pid, &status, WNOHANG) == pid) {
+        ADD_FAILURE() << "rlbridge exited early: " << File("stderr.txt");
+        return {};
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    ADD_FAILURE() << "fewer than " << lines << " progress lines after 30 s: " << File("stderr.txt");
+    kill(pid, SIGKILL);
+    Wait(pid);
+    return {};
+  }
+
+  // A stop by `signal_number` keeps a row for every episode the run finished, which the progress
+  // display (another observer of the same run) counts in its last line.
+  void ExpectEveryRowUpToTheStop(int signal_number) {
+    const pid_t pid = StartUnlimitedRun();
+    ASSERT_FALSE(WaitForProgressLines(pid, 1).empty());
+    kill(pid, signal_number);
+    const Finished finished = Wait(pid);
+    EXPECT_EQ(finished.exit_code, 128 + signal_number) << finished.stderr_text;
+    const std::vector<long> counts = ProgressEpisodes(finished.stderr_text);
+    ASSERT_FALSE(counts.empty());
+    EXPECT_EQ(ExpectConsecutiveEpisodeRows(File("long.csv")), counts.back())
+        << "rows in the report against episodes in the last progress line";
+  }
+};
+
+TEST_F(CliRunStopTest, SigintKeepsARowForEveryEpisodeFinishedBeforeTheStop) { ExpectEveryRowUpToTheStop(SIGINT); }
+
+TEST_F(CliRunStopTest, SigtermKeepsARowForEveryEpisodeFinishedBeforeTheStop) { ExpectEveryRowUpToTheStop(SIGTERM); }
+
+TEST_F(CliRunStopTest, SigkillKeepsWholeRowsAndEveryRowOlderThanASecond) {
+  const pid_t pid = StartUnlimitedRun();
+  const std::vector<long> first = WaitForProgressLines(pid, 1);
+  ASSERT_FALSE(first.empty());
+  // Two more progress lines: the episodes the first one counted are now more than a second old.
+  ASSERT_FALSE(WaitForProgressLines(pid, 3).empty());
+  kill(pid, SIGKILL);
+  const Finished finished = Wait(pid);
+  EXPECT_EQ(finished.exit_code, 128 + SIGKILL);
+  EXPECT_GE(ExpectConsecutiveEpisodeRows(File("long.csv")), first.front())
+      << "a row older than a second was lost";
+}
+
 TEST_F(CliRunTest, ListShowsComponentsParametersBoundsAndReportedValues) {
   ASSERT_EQ(Run({"list"}).exit_code, 0);
   const std::string out = File("stdout.txt");
