@@ -147,7 +147,7 @@ int Run(const RunFlags& flags, const CLI::App& command) {
     agent = plan.agent;
     progress.emplace(plan.runs);
     series.emplace(std::move(plan),
-                   [&](int, const ExperimentRunner& experiment) { return progress->ObserverFor(experiment); });
+                   [&](int run, const ExperimentRunner& experiment) { return progress->ObserverFor(run, experiment); });
   } catch (const std::exception& e) {  // unknown names, bad parameters, report specs, config files, clashes
     if (folder) folder->DiscardIfUnused();
     std::cerr << "rlbridge run: " << e.what() << "\n";
