@@ -17,6 +17,7 @@ packages=(
   chromium                            # the browser test of rlbridge ui (headless)
   libtinyxml2-dev                     # the octopus arm's configuration: the benchmark's XML (--env.config FILE)
   slurm-wlm munge                     # the Slurm test of rlbridge sweep: a real one-node slurmctld/slurmd with munge auth
+  strace time                         # tools/bench/core_syscalls.sh: the core's system calls and CPU per relayed step
 )
 # The browser test drives Chromium with playwright-core from npm (pinned by its package-lock.json).
 # Machines with their own Node.js (e.g. from NodeSource) keep it; others get Debian's.
