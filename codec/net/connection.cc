@@ -37,8 +37,6 @@ Connection::Connection(asio::ip::tcp::socket socket, std::uint64_t serial, const
   // frame is one write and must leave at once (PROTOCOL.md §9).
   boost::system::error_code ignored;
   socket_.set_option(asio::ip::tcp::no_delay(true), ignored);
-  // OnReadable reads with read_some after a readiness wait: it must return would_block, not wait.
-  socket_.non_blocking(true, ignored);
 }
 
 void Connection::SetHandshake(wire::Role role, std::int32_t code, std::span<const std::uint8_t> payload,
@@ -59,7 +57,6 @@ void Connection::AttachTranscript(std::shared_ptr<SessionTranscript> transcript,
 
 void Connection::StartReading() {
   paused_ = false;
-  read_at_once_ = true;
   Read();
 }
 
@@ -68,52 +65,17 @@ void Connection::PauseReading() { paused_ = true; }
 void Connection::ResumeReading() {
   if (!paused_) return;
   paused_ = false;
-  read_at_once_ = true;
   Read();
 }
 
 void Connection::Read() {
   if (!open_ || reading_ || paused_ || peer_closed_) return;
   reading_ = true;
-  if (read_at_once_) {
-    read_at_once_ = false;
-    auto room = decoder_.Prepare(kReadChunkBytes);
-    socket_.async_read_some(asio::buffer(room.data(), room.size()),
-                            [self = shared_from_this()](const boost::system::error_code& ec, std::size_t bytes) {
-                              self->OnRead(ec, bytes);
-                            });
-    return;
-  }
-  // Wait for readiness, then read. async_read_some would first try a recv at once, which in a
-  // relay fails with EAGAIN every time (the peer answers only after the core has forwarded the
-  // request): 3 of the 12 system calls of a relayed step (issue 21). The socket's readiness is
-  // edge-triggered, so this waits only when the last read drained the socket inside this handler
-  // (no reactor pass in between could have taken the edge); read_at_once_ covers the other cases.
-  socket_.async_wait(asio::ip::tcp::socket::wait_read,
-                     [self = shared_from_this()](const boost::system::error_code& ec) { self->OnReadable(ec); });
-}
-
-void Connection::OnReadable(const boost::system::error_code& ec) {
-  if (ec) {
-    OnRead(ec, 0);
-    return;
-  }
-  if (!open_) {
-    reading_ = false;
-    return;
-  }
   auto room = decoder_.Prepare(kReadChunkBytes);
-  boost::system::error_code read_error;
-  const std::size_t bytes = socket_.read_some(asio::buffer(room.data(), room.size()), read_error);
-  if (read_error == asio::error::would_block || read_error == asio::error::try_again) {
-    decoder_.Commit(0);
-    reading_ = false;
-    read_at_once_ = true;  // a spurious wake-up: let asio's own read wait properly
-    Read();
-    return;
-  }
-  if (!read_error && bytes == room.size()) read_at_once_ = true;  // more may be waiting, its edge already seen
-  OnRead(read_error, bytes);
+  socket_.async_read_some(asio::buffer(room.data(), room.size()),
+                          [self = shared_from_this()](const boost::system::error_code& ec, std::size_t bytes) {
+                            self->OnRead(ec, bytes);
+                          });
 }
 
 void Connection::OnRead(const boost::system::error_code& ec, std::size_t bytes) {

@@ -107,7 +107,6 @@ class Connection : public std::enable_shared_from_this<Connection> {
 
  private:
   void Read();
-  void OnReadable(const boost::system::error_code& ec);
   void OnRead(const boost::system::error_code& ec, std::size_t bytes);
   void Write(std::span<const std::uint8_t> frame, bool from_queue);
   void OnWritten(const boost::system::error_code& ec);
@@ -139,9 +138,6 @@ class Connection : public std::enable_shared_from_this<Connection> {
   bool open_ = true;
   bool reading_ = false;
   bool paused_ = false;
-  // The next read may find bytes whose readiness the reactor has already reported (the first read,
-  // one after a pause, one after a read that filled its buffer): read at once instead of waiting.
-  bool read_at_once_ = true;
   bool writing_ = false;
   bool writing_from_queue_ = false;
   bool closing_ = false;  // no new frames; close when the queue is empty
