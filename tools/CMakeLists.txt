@@ -50,5 +50,5 @@ target_sources(rlbridge PRIVATE cli/ui_command.cc)
 target_link_libraries(rlbridge PRIVATE rlbridge_ui)  # frames: rlbridge_presenters, linked above
 # `rlbridge sweep`, `sweep-task` and `aggregate`: settings x seeds here or on Slurm (core/runs/sweep_*).
 # The manifests name the version and commit `rlbridge --version` prints (core/version.h, build_commit.h).
-target_sources(rlbridge PRIVATE cli/sweep_command.cc cli/slurm_launcher.cc cli/aggregate_command.cc)
+target_sources(rlbridge PRIVATE cli/sweep_command.cc cli/sweep_child.cc cli/slurm_launcher.cc cli/aggregate_command.cc)
 target_link_libraries(rlbridge PRIVATE rlbridge_sweep)

@@ -162,6 +162,8 @@ SweepAggregateResult AggregateSweep(const std::filesystem::path& dir, const Swee
     }
     score.score = Summarize(run_scores);
   }
+  for (const UnfinishedRun& run : result.unfinished)
+    if (run.status == "running" || run.status == "missing") ++result.pending;
   for (const std::string& setting : order) result.settings.push_back(scores[setting]);
   MarkBest(result.settings, options.minimize);
   if (result.metric.empty()) result.metric = options.metric.empty() ? "score" : options.metric;

@@ -32,7 +32,8 @@ struct SettingScore {
 
 struct UnfinishedRun {
   std::filesystem::path folder;  // inside the sweep folder
-  std::string status;            // "failed", "stopped" or "missing" (no manifest: never ran, or killed)
+  std::string status;            // "failed", "stopped", "running" (started, not ended: still running, or
+                                 // killed) or "missing" (no manifest: never started, or killed)
   std::string error;             // the manifest's error, if any
   std::filesystem::path log;     // its run.log when there is one (names the Slurm task's log there)
 };
@@ -42,6 +43,7 @@ struct SweepAggregateResult {
   std::string metric;
   std::vector<SettingScore> settings;     // in sweep order
   std::vector<UnfinishedRun> unfinished;  // in sweep order
+  int pending = 0;                        // of them, runs not ended ("running" or "missing")
   std::vector<std::filesystem::path> files;
 };
 

@@ -48,14 +48,7 @@ std::vector<ReportSpec> ReportsInto(const RunSettings& base, const std::filesyst
   return specs;
 }
 
-RunManifest RunOne(const SweepFile& sweep, const SweepRun& run, const std::filesystem::path& dir,
-                   const SweepIdentity& identity, const std::function<bool()>& stop_requested) {
-  const std::filesystem::path folder = dir / run.folder;
-  // An earlier attempt's half files and failed manifest go; its log stays (a launcher may have noted
-  // there where this attempt's output goes).
-  std::filesystem::create_directories(folder);
-  for (const auto& entry : std::filesystem::directory_iterator(folder))
-    if (entry.path().filename() != kRunLogFile) std::filesystem::remove_all(entry.path());
+RunManifest StartManifest(const SweepFile& sweep, const SweepRun& run, const SweepIdentity& identity) {
   RunManifest manifest;
   manifest.agent = sweep.base.agent;
   manifest.environment = sweep.base.environment;
@@ -70,6 +63,38 @@ RunManifest RunOne(const SweepFile& sweep, const SweepRun& run, const std::files
   manifest.log = kRunLogFile;
   manifest.rerun = "rlbridge";
   for (const std::string& word : RunCommandLine(sweep.base, run, "OUT")) manifest.rerun += " " + Quoted(word);
+  return manifest;
+}
+
+// The run's last words: a line in its log, then the manifest (written last, by rename).
+RunManifest EndRun(const SweepRun& run, const std::filesystem::path& folder, RunManifest manifest) {
+  manifest.exit_status = manifest.status == "complete" ? 0 : manifest.status == "failed" ? 1 : 130;
+  manifest.end = UtcTimestamp();
+  {
+    std::ofstream log(folder / kRunLogFile, std::ios::app);
+    log << manifest.end << " " << run.folder.string() << " seed " << run.seed << ": " << manifest.status
+        << (manifest.error.empty() ? "" : ": " + manifest.error) << "\n";
+  }
+  WriteManifest(folder, manifest);
+  return manifest;
+}
+
+}  // namespace
+
+RunManifest RunSweepRun(const SweepFile& sweep, std::size_t index, const std::filesystem::path& dir,
+                        const SweepIdentity& identity, const std::function<bool()>& stop_requested) {
+  const SweepRun& run = sweep.runs.at(index);
+  const std::filesystem::path folder = dir / run.folder;
+  // An earlier attempt's half files and failed manifest go; its log stays (a launcher may have noted
+  // there where this attempt's output goes).
+  std::filesystem::create_directories(folder);
+  for (const auto& entry : std::filesystem::directory_iterator(folder))
+    if (entry.path().filename() != kRunLogFile) std::filesystem::remove_all(entry.path());
+  RunManifest manifest = StartManifest(sweep, run, identity);
+  // Until the run ends its manifest says "running", so `rlbridge aggregate` over a sweep still being
+  // written counts it as pending and reads none of its half-written reports.
+  manifest.status = "running";
+  WriteManifest(folder, manifest);
   try {
     RunSeries series({.agent = sweep.base.agent,
                       .environment = sweep.base.environment,
@@ -85,18 +110,18 @@ RunManifest RunOne(const SweepFile& sweep, const SweepRun& run, const std::files
     manifest.status = "failed";
     manifest.error = e.what();
   }
-  manifest.exit_status = manifest.status == "complete" ? 0 : manifest.status == "failed" ? 1 : 130;
-  manifest.end = UtcTimestamp();
-  {
-    std::ofstream log(folder / kRunLogFile, std::ios::app);
-    log << manifest.end << " " << run.folder.string() << " seed " << run.seed << ": " << manifest.status
-        << (manifest.error.empty() ? "" : ": " + manifest.error) << "\n";
-  }
-  WriteManifest(folder, manifest);
-  return manifest;
+  return EndRun(run, folder, std::move(manifest));
 }
 
-}  // namespace
+RunManifest RecordRunFailure(const SweepFile& sweep, std::size_t index, const std::filesystem::path& dir,
+                             const SweepIdentity& identity, const std::string& error) {
+  const SweepRun& run = sweep.runs.at(index);
+  RunManifest manifest = StartManifest(sweep, run, identity);
+  if (const auto started = ReadManifest(dir / run.folder)) manifest.start = started->start;
+  manifest.status = "failed";
+  manifest.error = error;
+  return EndRun(run, dir / run.folder, std::move(manifest));
+}
 
 std::string SweepFileText(const SweepFile& sweep) {
   json runs = json::array();
@@ -154,7 +179,7 @@ SweepFile ReadSweepFile(const std::filesystem::path& dir) {
 
 SweepBatch RunSweepRuns(const SweepFile& sweep, const std::filesystem::path& dir, std::span<const std::size_t> indices,
                         int jobs, const SweepIdentity& identity, const std::function<bool()>& stop_requested,
-                        const RunFinished& finished) {
+                        const RunFinished& finished, const SweepRunner& runner) {
   SweepBatch batch;
   std::vector<std::size_t> todo;
   for (const std::size_t index : indices) {
@@ -174,7 +199,8 @@ SweepBatch RunSweepRuns(const SweepFile& sweep, const std::filesystem::path& dir
       stopped = true;
       return;
     }
-    const RunManifest manifest = RunOne(sweep, sweep.runs[index], dir, identity, stop_requested);
+    const RunManifest manifest =
+        runner ? runner(index) : RunSweepRun(sweep, index, dir, identity, stop_requested);
     {
       std::lock_guard lock(mutex);
       if (manifest.status == "complete")

@@ -3,7 +3,8 @@
 // its report files, `run.log` and, last, `manifest.json` (run_manifest.h). The local runner and
 // each Slurm array task call RunSweepRuns on their share of the runs; runs already complete are
 // skipped, so running a sweep again finishes only what a kill, a failure or a stop left undone.
-// Runs execute in this process on threads (RunSeries with one run each), no process per run.
+// Runs execute on threads (RunSeries with one run each), in this process or, with a SweepRunner that
+// starts one (tools/cli/sweep_child.h), each in a child process of its own.
 #pragma once
 
 #include <cstddef>
@@ -51,12 +52,28 @@ struct SweepBatch {
 // Called on the run's thread when a run has finished and its manifest is written.
 using RunFinished = std::function<void(std::size_t index, const RunManifest& manifest)>;
 
-// Runs sweep.runs[i] for each i in `indices` that is not complete, `jobs` at a time. A run starts by
-// removing whatever an earlier attempt left in its folder. `stop_requested` is polled between
-// steps (thread-safe); a stopped run gets a "stopped" manifest, a run not started gets none.
+// Runs one run here, in this process: removes whatever an earlier attempt left in its folder but
+// run.log, writes a "running" manifest, runs it and writes its final manifest ("complete", "failed"
+// with the exception's message, or "stopped"). `stop_requested` is polled between steps.
+RunManifest RunSweepRun(const SweepFile& sweep, std::size_t index, const std::filesystem::path& dir,
+                        const SweepIdentity& identity, const std::function<bool()>& stop_requested = {});
+
+// For a run whose process died before its manifest said how it ended (a fatal signal): a "failed"
+// manifest with `error`, and the line in its run.log.
+RunManifest RecordRunFailure(const SweepFile& sweep, std::size_t index, const std::filesystem::path& dir,
+                             const SweepIdentity& identity, const std::string& error);
+
+// How RunSweepRuns runs one run: RunSweepRun by default; a launcher may run it in a child process
+// instead, so that a run that crashes ends only itself.
+using SweepRunner = std::function<RunManifest(std::size_t index)>;
+
+// Runs sweep.runs[i] for each i in `indices` that is not complete, `jobs` at a time, each with
+// `runner` (RunSweepRun here when empty). `stop_requested` is polled before each run starts and, by
+// RunSweepRun, between steps (thread-safe); a stopped run gets a "stopped" manifest, a run not
+// started gets none.
 SweepBatch RunSweepRuns(const SweepFile& sweep, const std::filesystem::path& dir, std::span<const std::size_t> indices,
                         int jobs, const SweepIdentity& identity, const std::function<bool()>& stop_requested = {},
-                        const RunFinished& finished = {});
+                        const RunFinished& finished = {}, const SweepRunner& runner = {});
 
 // Builds each setting's experiment once (no run, no file), so an unknown component or a bad
 // parameter value throws (the core's message, prefixed with the setting) before any run starts.

@@ -313,6 +313,19 @@ TEST(ExperimentTest, SameSeedReproducesTheRunBitForBit) {
   EXPECT_NE(first, RunGrid("q-learning", 12, 0));
 }
 
+// The presented task is the learning task: a parameter changed after the presentation copy exists
+// reaches the copy too.
+TEST(ExperimentTest, APresentationEnvironmentFollowsTheLearningEnvironmentsParameterChanges) {
+  auto runner = MakeExperiment("q-learning", "grid", {.seed = 3, .parameters = {{"experiment.presentation_steps", "1"}}});
+  auto& experiment = dynamic_cast<Experiment<int, int>&>(*runner);
+  experiment.StartPresentationEpisode();
+  ASSERT_NE(experiment.PresentationEnvironment(), nullptr);
+  experiment.SetParameter("environment.discount", "0.5");
+  EXPECT_DOUBLE_EQ(experiment.GetEnvironment().Description().discount, 0.5);
+  EXPECT_DOUBLE_EQ(experiment.PresentationEnvironment()->Description().discount, 0.5)
+      << "the presented grid kept its old discount";
+}
+
 TEST(ExperimentTest, PolicyPresentationLeavesTheLearningRunBitIdentical) {
   EXPECT_EQ(RunGrid("q-learning", 5, 0), RunGrid("q-learning", 5, 3));
   // The random agent draws in its not-learning policy too, so this checks the stream swap.

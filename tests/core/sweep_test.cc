@@ -107,6 +107,22 @@ TEST(SweepPlan, TheSeedHashIsStableAndIgnoresParameterOrder) {
             SweepRunSeed(7, "sarsa", "grid", {{"agent.beta", "0.5"}}, 1));
 }
 
+// The README's promise: the seed follows the fully resolved parameters, so a sweep whose base
+// differs (more episodes, another fixed parameter) gives the same setting other seeds.
+TEST(SweepPlan, ASeedFollowsTheBaseParametersTooNotOnlyTheVariedOnes) {
+  const SweepAxis beta = ParseSweepAxis("agent.beta=0.1,0.5");
+  RunSettings longer = GridQLearning();
+  longer.parameters = {{"experiment.episodes", "6"}};
+  const auto five = PlanSweep({GridQLearning(), {}, {beta}, 1, 7});
+  const auto six = PlanSweep({longer, {}, {beta}, 1, 7});
+  ASSERT_EQ(five.size(), six.size());
+  for (std::size_t i = 0; i < five.size(); ++i) {
+    EXPECT_EQ(five[i].setting, six[i].setting);
+    EXPECT_NE(five[i].seed, six[i].seed) << five[i].setting << ": the seed ignores experiment.episodes";
+    EXPECT_EQ(five[i].seed, SweepRunSeed(7, "q-learning", "grid", five[i].parameters, five[i].replicate));
+  }
+}
+
 TEST(SweepPlan, BadAxesAndDuplicateSettingsAreRefusedWithTheReason) {
   EXPECT_THAT([] { ParseSweepAxis("agent.beta"); }, ::testing::ThrowsMessage<SweepError>(HasSubstr("PATH=V1,V2")));
   EXPECT_THAT([] { ParseSweepAxis("agent.beta=0.1,,0.2"); },
@@ -245,6 +261,62 @@ TEST_F(SweepFolder, AggregateWritesPerSettingTablesAndASummaryMarkingTheBestPerE
   EXPECT_EQ(minimized.settings[0].best, !result.settings[0].best);
   EXPECT_THAT([&] { AggregateSweep(dir_, {.report = "", .metric = "nope", .minimize = false}); },
               ::testing::ThrowsMessage<AggregateError>(HasSubstr("no such column")));
+}
+
+// A run's score is its metric's mean over the rows that have a value: an evaluation column written
+// every third episode must not count the empty cells between as zeros.
+TEST_F(SweepFolder, ARunsScoreAveragesOnlyTheRowsWhereTheMetricHasAValue) {
+  SweepFile sweep{GridQLearning(), PlanSweep({GridQLearning(), {}, {}, 1, 3})};
+  sweep.base.reports = {"file=eval.csv,every=episode,columns=episode;evaluation"};
+  WriteSweepFile(dir_, sweep);
+  ASSERT_EQ(sweep.runs.size(), 1u);
+  const std::filesystem::path run = dir_ / sweep.runs[0].folder;
+  std::filesystem::create_directories(run);
+  std::ofstream(run / "eval.csv") << "episode,evaluation\n1,\n2,\n3,4\n4,\n5,\n6,8\n";
+  RunManifest manifest;
+  manifest.status = "complete";
+  WriteManifest(run, manifest);
+  const SweepAggregateResult result = AggregateSweep(dir_, {.report = "", .metric = "evaluation", .minimize = false});
+  ASSERT_EQ(result.settings.size(), 1u);
+  ASSERT_TRUE(result.settings[0].score.mean);
+  EXPECT_DOUBLE_EQ(*result.settings[0].score.mean, 6) << "(4 + 8) / 2, not (4 + 8) / 6";
+}
+
+// A sweep still being written: one run done, one writing its reports (its manifest says running,
+// its CSV ends mid-row), one not started. Only the complete run is read; the other two are pending.
+TEST_F(SweepFolder, AggregateWhileRunsAreStillWrittenReadsOnlyCompleteRunsAndCountsThePending) {
+  const SweepFile sweep = SmallSweep(2);
+  WriteSweepFile(dir_, sweep);
+  const std::vector<std::size_t> first{0};
+  RunSweepRuns(sweep, dir_, first, 1, {"v", "c", "h"});
+  const std::filesystem::path writing = dir_ / sweep.runs[1].folder;
+  std::filesystem::create_directories(writing);
+  std::ofstream(writing / "returns.csv") << "episode,episode_return\n1,-30\n2,-2";  // mid-row
+  RunManifest running;
+  running.status = "running";
+  WriteManifest(writing, running);
+  const SweepAggregateResult result = AggregateSweep(dir_);
+  EXPECT_EQ(result.pending, 3) << "run 1 running, runs 2 and 3 never started";
+  ASSERT_EQ(result.unfinished.size(), 3u);
+  EXPECT_EQ(result.unfinished[0].folder, sweep.runs[1].folder);
+  EXPECT_EQ(result.unfinished[0].status, "running");
+  EXPECT_EQ(result.settings[0].complete, 1);
+  EXPECT_EQ(result.settings[0].score.count, 1) << "the running run's rows are not read";
+}
+
+// While a run runs its manifest says so; when it ends, it says how.
+TEST_F(SweepFolder, ARunsManifestSaysRunningUntilItEnds) {
+  const SweepFile sweep = SmallSweep(1);
+  WriteSweepFile(dir_, sweep);
+  std::string seen;
+  const std::vector<std::size_t> first{0};
+  RunSweepRuns(sweep, dir_, first, 1, {"v", "c", "h"}, [&] {
+    if (const auto manifest = ReadManifest(dir_ / sweep.runs[0].folder); seen.empty() && manifest)
+      seen = manifest->status;  // polled between steps, so while the run runs
+    return false;
+  });
+  EXPECT_EQ(seen, "running");
+  EXPECT_EQ(ReadManifest(dir_ / sweep.runs[0].folder)->status, "complete");
 }
 
 }  // namespace

@@ -80,6 +80,23 @@ TEST(DoubleInvertedPendulumTest, HangingAtRestWithoutForceStaysHanging) {
   EXPECT_LT(worst, 1e-12);
 }
 
+
+// The swing-up reward is the upper tip's height, L1 cos th1 + L2 cos th2, onto [0, 1]: with the
+// first link up and the second hanging, the tip is L2 - L1 below the top of link 1.
+TEST(DoubleInvertedPendulumTest, SwingUpRewardIsTheHeightOfTheTipOfBothLinks) {
+  P pendulum;
+  Set(pendulum, "task", "swing-up");
+  for (const Vector6& start : {Make(0, 0, P::kPi, 0, 0, 0), Make(0, P::kPi, 0, 0, 0, 0), Make(0, 0.4, -1.1, 0, 0, 0)}) {
+    pendulum.PlaceAt(start);
+    const double reward = Step(pendulum, 0);
+    const Vector6& s = pendulum.StateVector();
+    const double height = P::kLength1 * std::cos(s[1]) + P::kLength2 * std::cos(s[2]);
+    EXPECT_NEAR(reward, 0.5 * (1 + height / (P::kLength1 + P::kLength2)), 1e-12) << "from " << start.transpose();
+  }
+  pendulum.PlaceAt(Make(0, 0, P::kPi, 0, 0, 0));
+  EXPECT_NEAR(Step(pendulum, 0), 0.5 * (1 + (P::kLength1 - P::kLength2) / (P::kLength1 + P::kLength2)), 1e-3);
+}
+
 // The mass matrix and the potential, against the kinematics of a cart and two uniform rods written
 // out directly (centre of link 1 at x + l1 sin th1, height l1 cos th1; link 2's at the end of link
 // 1 plus l2 along th2): the energy the environment computes is that of the bodies.

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -137,6 +138,19 @@ TEST_F(CliSweepTest, AggregateListsUnfinishedRunsWithTheirLogAndMarksTheBestSett
   EXPECT_TRUE(fs::exists(directory_ / "s" / "agent.beta=0.1" / "episodes-aggregate.tex"));
 }
 
+// A sweep still being written (here: one run done, the rest not yet): aggregate reads the complete
+// run, says how many are pending, and exits 1 (not all complete).
+TEST_F(CliSweepTest, AggregateOverASweepStillBeingWrittenSaysHowManyRunsArePending) {
+  ASSERT_EQ(Rlbridge(SmallSweep("s", {"--launcher", "slurm", "--dry-run"})).exit_code, 0);
+  ASSERT_EQ(Rlbridge({"sweep-task", "s", "--task", "0"}).exit_code, 0);
+  const Finished aggregate = Rlbridge({"aggregate", "s"});
+  EXPECT_EQ(aggregate.exit_code, 1);
+  EXPECT_THAT(aggregate.stderr_text, HasSubstr("rlbridge aggregate: 3 of 4 runs pending"));
+  EXPECT_THAT(aggregate.stderr_text, HasSubstr("aggregated the 1 complete"));
+  EXPECT_TRUE(std::regex_search(aggregate.stdout_text, std::regex("grid  agent\\.beta=0\\.1  1/2 runs")))
+      << aggregate.stdout_text;
+}
+
 TEST_F(CliSweepTest, AggregatePlotDrawsEverySettingsCurveInOnePlot) {
   ASSERT_EQ(Rlbridge(SmallSweep("s")).exit_code, 0);
   const Finished aggregate = Rlbridge({"aggregate", "s", "--plot", "settings.svg"});
@@ -183,6 +197,47 @@ TEST_F(CliSweepTest, ResubmittingPutsOnlyTheTasksOfFailedOrMissingRunsInTheArray
   const Finished dry = Rlbridge(SmallSweep("s", {"--launcher", "slurm", "--dry-run"}));
   ASSERT_EQ(dry.exit_code, 0) << dry.stderr_text;
   EXPECT_THAT(dry.stdout_text, HasSubstr("#SBATCH --array=1,3\n"));
+}
+
+// A stand-in Slurm on PATH: sbatch notes each call and prints job id 4242; squeue prints the
+// folder's file "queue" (what it would list) and notes its arguments.
+void InstallFakeSlurm(const fs::path& bin, const fs::path& state) {
+  fs::create_directories(bin);
+  std::ofstream(bin / "sbatch") << "#!/bin/sh\necho \"$@\" >> '" << (state / "sbatch.calls").string()
+                                << "'\necho 4242\n";
+  std::ofstream(bin / "squeue") << "#!/bin/sh\necho \"$@\" >> '" << (state / "squeue.calls").string()
+                                << "'\ncat '" << (state / "queue").string() << "' 2>/dev/null\nexit 0\n";
+  for (const char* name : {"sbatch", "squeue"})
+    fs::permissions(bin / name, fs::perms::owner_all, fs::perm_options::add);
+}
+
+std::size_t LineCount(const fs::path& file) {
+  const std::string text = ReadAll(file);
+  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
+
+TEST_F(CliSweepTest, ResubmittingWhileTheArrayIsStillQueuedIsRefusedNamingItsJobs) {
+  InstallFakeSlurm(directory_ / "bin", directory_);
+  const std::string path = std::getenv("PATH") ? std::getenv("PATH") : "/usr/bin:/bin";
+  ::setenv("PATH", ((directory_ / "bin").string() + ":" + path).c_str(), 1);
+  const Finished first = Rlbridge(SmallSweep("s", {"--launcher", "slurm"}));
+  ASSERT_EQ(first.exit_code, 0) << first.stderr_text;
+  EXPECT_THAT(first.stdout_text, HasSubstr("array 4242\n"));
+  EXPECT_EQ(LineCount(directory_ / "sbatch.calls"), 2u) << "the array and the aggregate job";
+
+  std::ofstream(directory_ / "queue") << "4242_[2-3]\n4242_1\n4242\n";  // tasks 1..3 and the aggregate wait
+  const Finished again = Rlbridge(SmallSweep("s", {"--launcher", "slurm"}));
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_THAT(again.stderr_text, HasSubstr("still lists its job(s) 4242_[2-3], 4242_1, 4242"));
+  EXPECT_THAT(again.stderr_text, HasSubstr("run their runs twice"));
+  EXPECT_EQ(LineCount(directory_ / "sbatch.calls"), 2u) << "nothing was submitted the second time";
+  EXPECT_THAT(ReadAll(directory_ / "squeue.calls"), HasSubstr("--jobs=4242,4242"));
+
+  fs::remove(directory_ / "queue");  // the array has ended: squeue lists none of its jobs
+  const Finished after = Rlbridge(SmallSweep("s", {"--launcher", "slurm"}));
+  ::setenv("PATH", path.c_str(), 1);
+  EXPECT_EQ(after.exit_code, 0) << after.stderr_text;
+  EXPECT_EQ(LineCount(directory_ / "sbatch.calls"), 4u);
 }
 
 TEST_F(CliSweepTest, ASweepTaskRunsOnlyItsChunkAndNotesItsLogInEachRun) {

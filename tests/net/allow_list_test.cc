@@ -55,6 +55,16 @@ TEST(AllowList, MappedIpv4SourcesAreJudgedAsIpv4) {
   EXPECT_TRUE(AllowList::LoopbackOnly().Allows(ip::make_address("::ffff:127.0.0.1")));
 }
 
+// A network written in its IPv4-mapped form is the IPv4 network it names: both an IPv4 source and
+// the mapped form a dual-stack socket reports for it are admitted, and it prints as IPv4.
+TEST(AllowList, MappedIpv4NetworksAreIpv4Networks) {
+  const AllowList host = AllowList::FromNetworks({"::ffff:127.0.0.1"});
+  EXPECT_EQ(host.ToString(), "127.0.0.1/32");
+  EXPECT_TRUE(host.Allows(ip::make_address("127.0.0.1")));
+  EXPECT_TRUE(host.Allows(ip::make_address("::ffff:127.0.0.1")));
+  EXPECT_FALSE(host.Allows(ip::make_address("127.0.0.2")));
+}
+
 TEST(AllowList, Ipv6Prefixes) {
   const AllowList list = AllowList::FromNetworks({"fd00::/8"});
   EXPECT_TRUE(list.Allows(ip::make_address("fd12:3456::1")));

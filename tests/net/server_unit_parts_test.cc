@@ -57,6 +57,15 @@ TEST(PlaceConnection, SecondAnonymousAgentStartsANewSessionRatherThanReplacingTh
   EXPECT_EQ(PlaceConnection(Role::kAgent, std::nullopt, sessions).kind, Placement::Kind::kCreate);
 }
 
+TEST(PlaceConnection, SecondExperimentStartsANewSessionOrIsRejectedByName) {
+  const std::vector<SessionSlots> anonymous = {Forming(1, std::nullopt, true, false, false)};
+  EXPECT_EQ(PlaceConnection(Role::kExperiment, std::nullopt, anonymous).kind, Placement::Kind::kCreate);
+  const std::vector<SessionSlots> named = {Forming(3, "b", true, false, false)};
+  auto placement = PlaceConnection(Role::kExperiment, "b", named);
+  EXPECT_EQ(placement.kind, Placement::Kind::kReject);
+  EXPECT_EQ(placement.reason, "session 'b' already has an experiment");
+}
+
 TEST(PlaceConnection, AnonymousNeverJoinsANamedOrStartedSession) {
   auto started = Forming(2, std::nullopt, true, false, true);
   started.started = true;

@@ -207,6 +207,39 @@ class Peer {
            received.payload.empty() && ClosedByServer();
   }
 
+  // From now on the kernel stamps each arriving segment (SO_TIMESTAMPNS), so the order in which two
+  // connections received their bytes can be compared, whichever reader thread wakes first.
+  void StampArrivals() {
+    int one = 1;
+    ::setsockopt(fd_, SOL_SOCKET, SO_TIMESTAMPNS, &one, sizeof one);
+  }
+  // Reads what the server sends next (nothing may be buffered yet) and returns the kernel's arrival
+  // time of it in nanoseconds, or -1 if nothing came or it carried no stamp; `code` gets its
+  // frame's code.
+  std::int64_t NextArrivalNanoseconds(std::int32_t& code) {
+    std::uint8_t buffer[64];
+    alignas(cmsghdr) char control[CMSG_SPACE(sizeof(timespec))];
+    iovec vector{.iov_base = buffer, .iov_len = sizeof buffer};
+    msghdr message{};
+    message.msg_iov = &vector;
+    message.msg_iovlen = 1;
+    message.msg_control = control;
+    message.msg_controllen = sizeof control;
+    const ssize_t n = ::recvmsg(fd_, &message, 0);
+    if (n <= 0) return -1;
+    decoder_.Feed({buffer, static_cast<std::size_t>(n)});
+    const auto frame = decoder_.Next();
+    code = frame ? frame->code : -1;
+    for (cmsghdr* header = CMSG_FIRSTHDR(&message); header; header = CMSG_NXTHDR(&message, header)) {
+      if (header->cmsg_level == SOL_SOCKET && header->cmsg_type == SCM_TIMESTAMPNS) {
+        timespec stamp;
+        std::memcpy(&stamp, CMSG_DATA(header), sizeof stamp);
+        return std::int64_t{stamp.tv_sec} * 1'000'000'000 + stamp.tv_nsec;
+      }
+    }
+    return -1;
+  }
+
   // "127.0.0.1:<our port>", as the server's log lines name this peer.
   std::string address() const {
     sockaddr_in local{};

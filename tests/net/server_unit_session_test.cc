@@ -87,6 +87,27 @@ TEST_F(ServerSessionTest, RelaysAFullExchangeAndEndsWithTermWhenTheExperimentClo
   EXPECT_TRUE(trio.env.TermThenClose());
 }
 
+// PROTOCOL.md §8: at a normal end the reference sends kRLTerm to the agent, then to the environment.
+// The kernel's arrival stamps on the two connections give the order the peers received it in.
+TEST_F(ServerSessionTest, AtANormalEndTheAgentReceivesKRLTermBeforeTheEnvironment) {
+  ServerThread server;
+  Trio trio(server.port());
+  trio.Init();
+  trio.agent.StampArrivals();
+  trio.env.StampArrivals();
+  trio.experiment.Close();
+  std::int32_t agent_code = 0, env_code = 0;
+  const std::int64_t agent_at = trio.agent.NextArrivalNanoseconds(agent_code);
+  const std::int64_t env_at = trio.env.NextArrivalNanoseconds(env_code);
+  EXPECT_EQ(agent_code, wire::ToInt(wire::Code::kRLTerm));
+  EXPECT_EQ(env_code, wire::ToInt(wire::Code::kRLTerm));
+  ASSERT_GT(agent_at, 0) << "no arrival stamp on the agent's kRLTerm";
+  ASSERT_GT(env_at, 0) << "no arrival stamp on the environment's kRLTerm";
+  EXPECT_LT(agent_at, env_at) << "the environment received kRLTerm " << agent_at - env_at << " ns before the agent";
+  EXPECT_TRUE(trio.agent.ClosedByServer());
+  EXPECT_TRUE(trio.env.ClosedByServer());
+}
+
 TEST_F(ServerSessionTest, ExperimentMayConnectFirstAndSendBeforeTheOthersArrive) {
   ServerThread server;
   Peer experiment(server.port(), Role::kExperiment, "payload the reference reads and discards");
@@ -174,6 +195,25 @@ TEST_F(ServerSessionTest, SecondAnonymousAgentWaitsForTheNextSessionInsteadOfRep
   ASSERT_TRUE(std::holds_alternative<wire::EnvInit>(env.Expect<wire::EnvRequest>()));
   env.Send(wire::EnvInitTaskSpec{"x"});
   EXPECT_TRUE(std::holds_alternative<wire::AgentInit>(first_agent.Expect<wire::AgentRequest>()));
+}
+
+// The first experiment keeps its session: a second anonymous one forms the next session, and the
+// agent and environment that arrive after both join the first.
+TEST_F(ServerSessionTest, SecondAnonymousExperimentWaitsForTheNextSessionInsteadOfReplacingTheFirst) {
+  ServerThread server;
+  Peer first(server.port(), Role::kExperiment);
+  ASSERT_TRUE(log.WaitFor(first.address() + " joined"));
+  Peer second(server.port(), Role::kExperiment);
+  ASSERT_TRUE(log.WaitFor(second.address() + " joined"));
+  EXPECT_TRUE(log.Contains("session 2: experiment " + second.address() + " joined")) << log.Dump();
+  Peer agent(server.port(), Role::kAgent);
+  Peer env(server.port(), Role::kEnvironment);
+  ASSERT_TRUE(first.Send(wire::RLInit{}));
+  ASSERT_TRUE(std::holds_alternative<wire::EnvInit>(env.Expect<wire::EnvRequest>()));
+  env.Send(wire::EnvInitTaskSpec{"first's"});
+  ASSERT_TRUE(std::holds_alternative<wire::AgentInit>(agent.Expect<wire::AgentRequest>()));
+  agent.Send(wire::AgentInitDone{});
+  EXPECT_EQ(std::get<wire::RLInitReply>(first.Expect<wire::ExperimentReply>()).task_spec, "first's");
 }
 
 TEST_F(ServerSessionTest, NamedSessionRejectsASecondAgentAndKeepsTheLiveOne) {

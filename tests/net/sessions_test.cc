@@ -2,6 +2,7 @@
 // produce alone: no reply crosses sessions, no session waits on another's episode.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <memory>
 #include <string>
 #include <thread>
@@ -200,6 +201,30 @@ TEST(CoreSessions, SourceOutsideTheAllowListIsRefusedAndNeverReachesASession) {
   ASSERT_NO_THROW(results = RunSession(core.port(), plan));
   EXPECT_EQ(results, solo) << Describe(results);
   EXPECT_TRUE(core.Running());
+}
+
+// On a dual-stack socket ("::") an IPv4 client's source arrives as ::ffff:127.0.0.1; an --allow
+// network written either way must judge it as the IPv4 address it is.
+TEST(CoreSessions, DualStackListenerAdmitsAMappedIpv4SourceByItsIpv4Network) {
+  if (std::ifstream("/proc/sys/net/ipv6/bindv6only").get() != '0')
+    GTEST_SKIP() << "net.ipv6.bindv6only is not 0 here: a socket on :: does not accept IPv4, so no source is mapped";
+  const SessionPlan plan = DistinctPlans(1, /*named=*/false)[0];
+  for (const std::string network : {"127.0.0.1/32", "::ffff:127.0.0.1"}) {
+    std::unique_ptr<CoreProcess> core;
+    try {
+      core = std::make_unique<CoreProcess>(std::vector<std::string>{"--host", "::", "--allow", network});
+    } catch (const std::runtime_error& error) {
+      GTEST_SKIP() << "this machine cannot listen on :: (no IPv6?): " << error.what();
+    }
+    SessionResults results;
+    EXPECT_NO_THROW(results = RunSession(core->port(), plan)) << "--allow " << network << " refused 127.0.0.1 on ::";
+    EXPECT_EQ(results, RunSession(core->port(), plan)) << "--allow " << network;
+    RawConnection outsider(core->port(), "127.0.0.2");
+    outsider.Send(Frame(wire::ToInt(wire::Code::kAgentConnection)));
+    std::vector<Bytes> frames;
+    EXPECT_TRUE(outsider.WaitForClose(&frames)) << "--allow " << network << " admitted ::ffff:127.0.0.2";
+    EXPECT_TRUE(core->Running());
+  }
 }
 
 TEST(CoreSessions, ListeningBeyondLoopbackWithoutAllowIsAUsageError) {

@@ -9,8 +9,10 @@ add_library(rlbridge_test_plugin_corridor MODULE
 set_target_properties(rlbridge_test_plugin_corridor PROPERTIES OUTPUT_NAME corridor
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plugins)
 set(refused_plugins other_version no_stamp no_components clash missing_symbol)
+# Not refused: an environment that throws or dies of a signal when asked (a sweep's runs in isolation).
+set(other_plugins faulty)
 set(plugin_definitions CORRIDOR_PLUGIN="$<TARGET_FILE:rlbridge_test_plugin_corridor>")
-foreach(plugin corridor ${refused_plugins})
+foreach(plugin corridor ${refused_plugins} ${other_plugins})
   if(NOT plugin STREQUAL corridor)
     add_library(rlbridge_test_plugin_${plugin} MODULE plugins/${plugin}.cc)
     string(TOUPPER ${plugin} upper)
@@ -30,7 +32,7 @@ rlbridge_add_test(package_plugin_cli_test SOURCES plugin_cli_test.cc LIBS rlbrid
   LABELS package)
 target_compile_definitions(package_plugin_cli_test PRIVATE ${plugin_definitions})
 foreach(test package_plugin_loader_test package_plugin_cli_test)
-  foreach(plugin corridor ${refused_plugins})
+  foreach(plugin corridor ${refused_plugins} ${other_plugins})
     add_dependencies(${test} rlbridge_test_plugin_${plugin})
   endforeach()
 endforeach()

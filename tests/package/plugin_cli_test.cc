@@ -181,5 +181,122 @@ TEST_F(PluginCliTest, UiOffersThePluginsComponentsAndRunsThem) {
   EXPECT_THAT(refused.lines, Contains(HasSubstr("rlbridge ui: plugin '/nonexistent/libcorridor.so': no such file")));
 }
 
+// The manifests of a sweep folder, one per complete run.
+std::vector<fs::path> Manifests(const fs::path& sweep) {
+  std::vector<fs::path> manifests;
+  for (const auto& entry : fs::recursive_directory_iterator(sweep))
+    if (entry.path().filename() == "manifest.json") manifests.push_back(entry.path());
+  return manifests;
+}
+
+// 2 settings of the plugin's corridor length x 1 seed, with the plugin's agent.
+std::vector<std::string> CorridorSweep(const fs::path& out, std::vector<std::string> more = {}) {
+  std::vector<std::string> args{"sweep", "--agent", "right-walker", "--env", "corridor", "--episodes", "2",
+                                "--sweep", "env.length=4,6", "--out", out.string()};
+  args.insert(args.end(), more.begin(), more.end());
+  return args;
+}
+
+TEST_F(PluginCliTest, SweepRunsThePluginsComponentsFromPluginOrThePluginPath) {
+  const Finished without = RunRlbridge(CorridorSweep(folder_ / "none"));
+  EXPECT_EQ(without.exit_code, 2) << "no plugin: no agent 'right-walker'";
+  const Finished swept = RunRlbridge(CorridorSweep(folder_ / "flag", {"--plugin", plugin_}));
+  ASSERT_EQ(swept.exit_code, 0) << ::testing::PrintToString(swept.lines);
+  EXPECT_EQ(Manifests(folder_ / "flag").size(), 2u);
+  ::setenv("RLBRIDGE_PLUGIN_PATH", fs::path(CORRIDOR_PLUGIN).parent_path().c_str(), 1);
+  const Finished on_path = RunRlbridge(CorridorSweep(folder_ / "path"));
+  ::unsetenv("RLBRIDGE_PLUGIN_PATH");
+  ASSERT_EQ(on_path.exit_code, 0) << ::testing::PrintToString(on_path.lines);
+  EXPECT_EQ(Manifests(folder_ / "path").size(), 2u);
+  const Finished aggregate = RunRlbridge({"aggregate", (folder_ / "flag").string()});
+  EXPECT_THAT(aggregate.lines, Contains(HasSubstr("corridor env.length=4  env.length=4  1/1 runs  -3")));
+  EXPECT_THAT(aggregate.lines, Contains(HasSubstr("corridor env.length=6  env.length=6  1/1 runs  -5")));
+}
+
+// A Slurm array task loads what the submitting sweep loaded: its --plugin files by absolute path
+// and the plugin path as it was.
+TEST_F(PluginCliTest, SweepTaskRunsThePluginsComponentsAsTheArrayScriptSays) {
+  ::setenv("RLBRIDGE_PLUGIN_PATH", "/opt/lab/plugins", 1);
+  const Finished dry = RunRlbridge(CorridorSweep(folder_ / "s", {"--plugin", plugin_, "--launcher", "slurm", "--dry-run"}));
+  ::unsetenv("RLBRIDGE_PLUGIN_PATH");
+  ASSERT_EQ(dry.exit_code, 0) << ::testing::PrintToString(dry.lines);
+  EXPECT_THAT(dry.lines, Contains(HasSubstr(" --plugin '" + fs::absolute(plugin_).string() + "'")));
+  EXPECT_THAT(dry.lines, Contains("export RLBRIDGE_PLUGIN_PATH='/opt/lab/plugins'"));
+  const std::string dir = (folder_ / "s").string();
+  EXPECT_EQ(RunRlbridge({"sweep-task", dir, "--task", "0"}).exit_code, 1) << "no plugin: the run fails";
+  const Finished task = RunRlbridge({"sweep-task", dir, "--task", "1", "--plugin", plugin_});
+  ASSERT_EQ(task.exit_code, 0) << ::testing::PrintToString(task.lines);
+  const Finished retry = RunRlbridge({"sweep-task", dir, "--task", "0", "--plugin", plugin_});
+  ASSERT_EQ(retry.exit_code, 0) << ::testing::PrintToString(retry.lines);
+  EXPECT_EQ(Manifests(folder_ / "s").size(), 2u);
+  const Finished aggregate = RunRlbridge({"aggregate", dir});
+  EXPECT_EQ(aggregate.exit_code, 0) << ::testing::PrintToString(aggregate.lines);
+}
+
+TEST_F(PluginCliTest, PresentDrawsThePluginsAgentOnABuiltInEnvironment) {
+  const std::vector<std::string> present{"present", "--agent", "right-walker", "--env", "grid", "--max-steps", "5",
+                                         "--out", (folder_ / "frames").string()};
+  EXPECT_EQ(RunRlbridge(present).exit_code, 2) << "no plugin: no agent 'right-walker'";
+  std::vector<std::string> with_plugin = present;
+  with_plugin.insert(with_plugin.end(), {"--plugin", plugin_});
+  const Finished drawn = RunRlbridge(with_plugin);
+  ASSERT_EQ(drawn.exit_code, 0) << ::testing::PrintToString(drawn.lines);
+  EXPECT_TRUE(fs::exists(folder_ / "frames" / "summary.png"));
+  ::setenv("RLBRIDGE_PLUGIN_PATH", fs::path(CORRIDOR_PLUGIN).parent_path().c_str(), 1);
+  std::vector<std::string> on_path = present;
+  on_path.back() = (folder_ / "frames-path").string();
+  const Finished drawn_on_path = RunRlbridge(on_path);
+  ::unsetenv("RLBRIDGE_PLUGIN_PATH");
+  ASSERT_EQ(drawn_on_path.exit_code, 0) << ::testing::PrintToString(drawn_on_path.lines);
+  EXPECT_TRUE(fs::exists(folder_ / "frames-path" / "summary.png"));
+}
+
+std::string ReadText(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Each run is a process of its own: a run that throws, segfaults or aborts ends as "failed" with
+// its log saying how, and the sweep's other runs complete.
+TEST_F(PluginCliTest, ASweepRunThatThrowsOrDiesOfASignalFailsAloneWithItsLog) {
+  for (const std::string command : {"sweep", "sweep-task"}) {
+    const fs::path dir = folder_ / command;
+    std::vector<std::string> sweep{"sweep", "--plugin", FAULTY_PLUGIN, "--agent", "random", "--env", "faulty",
+                                   "--episodes", "2", "--sweep", "env.fault=0,1,2,3", "--out", dir.string()};
+    if (command == "sweep-task") sweep.insert(sweep.end(), {"--launcher", "slurm", "--dry-run", "--chunk", "4"});
+    const Finished swept = RunRlbridge(sweep);
+    if (command == "sweep-task") {
+      ASSERT_EQ(swept.exit_code, 0) << ::testing::PrintToString(swept.lines);
+      const Finished task = RunRlbridge({"sweep-task", dir.string(), "--task", "0", "--chunk", "4", "--jobs", "2",
+                                         "--plugin", FAULTY_PLUGIN});
+      EXPECT_EQ(task.exit_code, 1) << ::testing::PrintToString(task.lines);
+    } else {
+      EXPECT_EQ(swept.exit_code, 1) << ::testing::PrintToString(swept.lines);
+    }
+    const auto run_of = [&](const std::string& fault) {
+      for (const auto& entry : fs::directory_iterator(dir / ("env.fault=" + fault))) return entry.path();
+      return fs::path();
+    };
+    EXPECT_THAT(ReadText(run_of("0") / "manifest.json"), HasSubstr("\"status\": \"complete\"")) << command;
+    const std::vector<std::pair<std::string, std::string>> failures{
+        {"1", "faulty: thrown as asked (fault=1)"},
+        {"2", "the run's process was killed by signal 11 (SIGSEGV"},
+        {"3", "the run's process was killed by signal 6 (SIGABRT"}};
+    for (const auto& [fault, why] : failures) {
+      const std::string manifest = ReadText(run_of(fault) / "manifest.json");
+      EXPECT_THAT(manifest, HasSubstr("\"status\": \"failed\"")) << command << " fault=" << fault;
+      EXPECT_THAT(manifest, HasSubstr(why)) << command << " fault=" << fault;
+      EXPECT_THAT(ReadText(run_of(fault) / "run.log"), HasSubstr(": failed: " + why.substr(0, 20)))
+          << command << " fault=" << fault;
+    }
+    const Finished aggregate = RunRlbridge({"aggregate", dir.string()});
+    EXPECT_EQ(aggregate.exit_code, 1);
+    EXPECT_THAT(aggregate.lines, Contains(HasSubstr("env.fault=0  1/1 runs")));
+    EXPECT_THAT(aggregate.lines, Contains(HasSubstr("killed by signal 11")));
+  }
+}
+
 }  // namespace
 }  // namespace rlbridge::testing

@@ -44,6 +44,43 @@ class Corridor final : public Environment<S, A> {
   int position_ = 0;
 };
 
+// The corridor seen as (position, length): a state of two values against an action of one, so a
+// proxy that sizes one from the other is caught.
+template <class S, class A>
+class MeasuredCorridor final : public Environment<S, A> {
+ public:
+  explicit MeasuredCorridor(int length = 3) : length_(length) { Observe(); }
+  EnvironmentDescription<S, A> Description() const override {
+    EnvironmentDescription<S, A> description;
+    description.state.dimensions = {{.min = S{0}, .max = static_cast<S>(length_)},
+                                    {.min = static_cast<S>(length_), .max = static_cast<S>(length_)}};
+    description.action.dimensions = {{.min = A{0}, .max = A{1}}};
+    description.reward = {.min = -1.0, .max = -1.0};
+    description.discount = 0.9;
+    return description;
+  }
+  void StartEpisode() override {
+    position_ = 0;
+    Observe();
+  }
+  double PerformAction(const Action<A>& action) override {
+    if (action[0] > 0.5) ++position_;
+    Observe();
+    return -1;
+  }
+  std::unique_ptr<Environment<S, A>> Clone() const override { return std::make_unique<MeasuredCorridor>(length_); }
+
+ private:
+  void Observe() {
+    this->current_state_.Resize(2);
+    this->current_state_[0] = static_cast<S>(position_);
+    this->current_state_[1] = static_cast<S>(length_);
+    this->current_state_.SetTerminal(position_ >= length_);
+  }
+  int length_;
+  int position_ = 0;
+};
+
 template <class S, class A>
 class RightWalker final : public Agent<S, A> {
  public:

@@ -91,6 +91,31 @@ TYPED_TEST(RLGlueAgentTypedTest, DrivesTheRemoteThroughWholeEpisodesWithItsOwnDa
   EXPECT_DOUBLE_EQ(spec.discount_factor, 0.9);
 }
 
+// The action's size comes from the action's description, the state's from the state's: a state of
+// two values and an action of one run through whole episodes.
+TYPED_TEST(RLGlueAgentTypedTest, StateAndActionOfDifferentSizesEachKeepTheirOwn) {
+  using S = typename TypeParam::State;
+  using A = typename TypeParam::Action;
+  std::uint16_t port = 0;
+  Experiment<S, A> experiment(ListeningProxy<S, A>(port), std::make_unique<testing::MeasuredCorridor<S, A>>(2),
+                              ExperimentConfig{.seed = 7, .parameters = {{"experiment.episodes", "1"}}});
+  std::vector<std::string> lines;
+  std::string task_spec;
+  ScriptedAgent remote(port, wire::Role::kAgent, [&](ScriptedAgent& r) { ServeAsAgent<A>(r, lines, task_spec); });
+
+  const RunResult result = experiment.Run();
+  remote.Join();
+
+  ASSERT_EQ(result.outcome, RunResult::Outcome::kCompleted) << result.error;
+  EXPECT_EQ(remote.failure(), "");
+  EXPECT_THAT(lines, ElementsAre("init", "start 0 2", "step -1 1 2", "end -1", "cleanup", "term"));
+  const auto parsed = taskspec::Parse(task_spec);
+  ASSERT_TRUE(std::holds_alternative<taskspec::TaskSpec>(parsed)) << task_spec;
+  const auto& spec = std::get<taskspec::TaskSpec>(parsed);
+  EXPECT_EQ(spec.NumIntObservations() + spec.NumDoubleObservations(), 2u) << task_spec;
+  EXPECT_EQ(spec.NumIntActions() + spec.NumDoubleActions(), 1u) << task_spec;
+}
+
 TEST(RLGlueAgentTest, CutOffEpisodeSendsNoEndAndTheNextBeginsWithAgentStart) {
   std::uint16_t port = 0;
   auto experiment = CorridorExperiment<int, int>(ListeningProxy<int, int>(port), 10,

@@ -462,6 +462,19 @@ TEST_F(UiFixture, ForeignOriginsAndForeignHostNamesAreRefused) {
   EXPECT_TRUE(Get(port_, "/api/experiments").Json().empty());
 }
 
+// The Origin must be this server exactly: a site whose name only starts with ours (a DNS name
+// anyone can register under their own domain) is another site.
+TEST_F(UiFixture, AnOriginThatOnlyStartsWithOurAddressIsRefused) {
+  StartServer();
+  const std::string ours = "http://127.0.0.1:" + std::to_string(port_);
+  for (const std::string& origin : {ours + ".evil.example", ours + "0", ours + "/", "http://127.0.0.1"}) {
+    const auto response = Http(port_, "POST", "/api/experiments", R"({"agent":"q-learning","environment":"grid"})",
+                               {{"Origin", origin}, {"Content-Type", "application/json"}});
+    EXPECT_EQ(response.status, 403u) << "Origin " << origin;
+  }
+  EXPECT_TRUE(Get(port_, "/api/experiments").Json().empty()) << "a refused request started an experiment";
+}
+
 TEST_F(UiFixture, OffLoopbackEveryRequestAndTheWebSocketNeedTheToken) {
   ServerOptions options;
   options.host = "0.0.0.0";

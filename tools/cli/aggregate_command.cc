@@ -67,6 +67,12 @@ int AggregateFolder(const AggregateFlags& flags) {
     std::cerr << "rlbridge aggregate: " << run.folder.string() << " " << run.status
               << (run.error.empty() ? "" : ": " + run.error)
               << (run.log.empty() ? "; no log (never started)" : "; log " + run.log.string()) << "\n";
+  std::size_t planned = 0;
+  for (const SettingScore& s : result.settings) planned += static_cast<std::size_t>(s.planned);
+  if (result.pending > 0)
+    std::cerr << "rlbridge aggregate: " << result.pending << " of " << planned
+              << " runs pending (started and not ended, or never started); aggregated the "
+              << planned - result.unfinished.size() << " complete\n";
   StderrLog().info("rlbridge aggregate: wrote {} files; {} runs not complete", result.files.size(),
                    result.unfinished.size());
   if (!flags.plot.empty())

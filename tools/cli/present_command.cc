@@ -30,6 +30,7 @@
 #include "tools/cli/command.h"
 #include "tools/cli/output_folder.h"
 #include "tools/cli/parameter_flags.h"
+#include "tools/cli/plugins.h"
 #include "tools/cli/stderr_log.h"
 #include "tools/cli/stop_signals.h"
 
@@ -81,6 +82,7 @@ struct PresentFlags {
   std::vector<std::string> parameters;
   std::string problem_type;
   OutputFlags output;
+  std::vector<std::string> plugins;
 };
 
 struct CanvasSize {
@@ -307,6 +309,7 @@ int Present(const PresentFlags& flags, const CLI::App& command) {
   std::optional<OutputFolder> folder;
   CanvasSize size{};
   try {
+    LoadPlugins(flags.plugins);
     if (flags.environment.empty()) throw std::invalid_argument("no environment: give --env NAME");
     if (flags.agent.empty()) throw std::invalid_argument("no agent: give --agent NAME");
     // A known environment without a presenter is refused before anything is built (the rlglue
@@ -384,7 +387,7 @@ void AddPresentCommand(CLI::App& root, int& exit_code) {
   CLI::App* command =
       root.add_subcommand("present", "train an agent, then draw its policy's episodes as PNG and SVG frames");
   command->allow_extras();  // --agent.NAME VALUE and friends (parameter_flags.h)
-  command->footer(kPresentFooter);
+  command->footer(std::string(kPresentFooter) + "\n\n" + kPluginFooter);
   command->add_option("--env", flags->environment, "environment name (one with a presenter: `rlbridge list`)");
   command->add_option("--agent", flags->agent, "agent name (`rlbridge list`)");
   command->add_option("--episodes", flags->episodes, "episodes to present (default 1)")->check(CLI::Range(1, 10000));
@@ -405,6 +408,7 @@ void AddPresentCommand(CLI::App& root, int& exit_code) {
                       "int-int, double-int or double-double: which registration to pair when both names exist for "
                       "several (random, actor-critic); default: the one they share");
   AddOutputFlags(*command, flags->output);
+  AddPluginFlag(*command, flags->plugins);
   for (CLI::Option* option : command->get_options())
     if (option->get_name() != "--param") option->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   command->callback([flags, command, &exit_code] { exit_code = Present(*flags, *command); });

@@ -6,6 +6,7 @@
 
 #include <cstring>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 extern char** environ;
@@ -111,14 +112,19 @@ SlurmScripts WriteSlurmScripts(const fs::path& dir, const fs::path& program, std
   SlurmScripts scripts{slurm / "array.sh", slurm / "aggregate.sh", ArraySpec(tasks)};
   const std::string logs = (slurm / "logs").string();
   const std::string chunk = std::to_string(options.chunk);
+  std::string plugins;
+  for (const std::string& plugin : options.plugins) plugins += " --plugin " + ShellQuoted(plugin);
+  const std::string plugin_path =
+      options.plugin_path.empty() ? "" : "export RLBRIDGE_PLUGIN_PATH=" + ShellQuoted(options.plugin_path) + "\n";
   WriteScript(scripts.array_script,
               Header("rlbridge-sweep", logs + "/task-%a.out", options) + "#SBATCH --array=" + scripts.array_spec +
                   "\n#SBATCH --cpus-per-task=" + std::to_string(options.cpus_per_task) + "\n" +
                   "# Task i runs runs [i*" + chunk + ", (i+1)*" + chunk + ") of " + std::to_string(total_runs) +
-                  " in " + fs::absolute(dir).string() + "/sweep.json, skipping complete ones.\nset -eu\n" + "exec " +
-                  ShellQuoted(program.string()) + " sweep-task " + ShellQuoted(fs::absolute(dir).string()) +
-                  " --task \"$SLURM_ARRAY_TASK_ID\" --chunk " + chunk + " --jobs \"${SLURM_CPUS_PER_TASK:-1}\" --log " +
-                  ShellQuoted(logs) + "\"/task-$SLURM_ARRAY_TASK_ID.out\"\n");
+                  " in " + fs::absolute(dir).string() + "/sweep.json, skipping complete ones.\nset -eu\n" +
+                  plugin_path + "exec " + ShellQuoted(program.string()) + " sweep-task " +
+                  ShellQuoted(fs::absolute(dir).string()) + " --task \"$SLURM_ARRAY_TASK_ID\" --chunk " + chunk +
+                  " --jobs \"${SLURM_CPUS_PER_TASK:-1}\"" + plugins + " --log " + ShellQuoted(logs) +
+                  "\"/task-$SLURM_ARRAY_TASK_ID.out\"\n");
   WriteScript(scripts.aggregate_script,
               Header("rlbridge-sweep-aggregate", logs + "/aggregate.out", options) +
                   "# Submitted with --dependency=afterany on the array: it runs whatever the tasks' fate and lists\n"
@@ -130,13 +136,40 @@ SlurmScripts WriteSlurmScripts(const fs::path& dir, const fs::path& program, std
 
 SlurmSubmission SubmitSlurmScripts(const SlurmScripts& scripts) {
   SlurmSubmission submission;
+  const fs::path jobs = scripts.array_script.parent_path() / kSubmittedJobsFile;
   if (!scripts.array_spec.empty())
     submission.array_job = Submit({"sbatch", "--parsable", scripts.array_script.string()});
   std::vector<std::string> aggregate{"sbatch", "--parsable"};
   if (!submission.array_job.empty()) aggregate.push_back("--dependency=afterany:" + submission.array_job);
   aggregate.push_back(scripts.aggregate_script.string());
   submission.aggregate_job = Submit(aggregate);
+  std::ofstream(jobs, std::ios::trunc) << (submission.array_job.empty() ? "" : submission.array_job + "\n")
+                                       << submission.aggregate_job << "\n";
   return submission;
+}
+
+std::vector<std::string> StillQueuedJobs(const fs::path& dir) {
+  std::ifstream file(fs::absolute(dir) / "slurm" / kSubmittedJobsFile);
+  std::string ids;
+  for (std::string line; std::getline(file, line);)
+    if (!line.empty() && line.find_first_not_of("0123456789") == std::string::npos) ids += (ids.empty() ? "" : ",") + line;
+  if (ids.empty()) return {};
+  auto [status, output] = Capture({"squeue", "--noheader", "--format=%i",
+                                   "--states=PENDING,RUNNING,SUSPENDED,COMPLETING,CONFIGURING", "--jobs=" + ids});
+  // Jobs that ended long ago are unknown to slurmctld: squeue then fails saying so, and none runs.
+  if (status != 0 && output.find("Invalid job id") != std::string::npos) return {};
+  if (status != 0)
+    throw std::runtime_error("cannot tell whether job(s) " + ids + " of " + dir.string() +
+                             " still run: squeue --jobs=" + ids + " failed (exit " + std::to_string(status) +
+                             "): " + output);
+  std::vector<std::string> queued;
+  std::istringstream lines(output);
+  for (std::string line; std::getline(lines, line);) {
+    line.erase(0, line.find_first_not_of(" \t"));
+    line.erase(line.find_last_not_of(" \t\r") + 1);
+    if (!line.empty()) queued.push_back(line);
+  }
+  return queued;
 }
 
 }  // namespace rlbridge::cli

@@ -20,6 +20,8 @@ struct SlurmOptions {
   int chunk = 1;                         // runs per array task
   std::vector<std::string> sbatch_args;  // passed as #SBATCH lines (--mem=4G, --account=x)
   bool dry_run = false;                  // write and print the scripts, submit nothing
+  std::vector<std::string> plugins;      // --plugin files (absolute) each task loads
+  std::string plugin_path;               // RLBRIDGE_PLUGIN_PATH set for each task; empty: none set
 };
 
 struct SlurmScripts {
@@ -42,8 +44,18 @@ struct SlurmSubmission {
   std::string aggregate_job;
 };
 
-// sbatch --parsable for the array (if any task) and the aggregate job after it. Throws
-// std::runtime_error with sbatch's output when sbatch cannot be started or refuses a script.
+// DIR/slurm/jobs: the job ids of the last submission, one a line, for the next one to check.
+inline constexpr const char* kSubmittedJobsFile = "jobs";
+
+// sbatch --parsable for the array (if any task) and the aggregate job after it; their ids go to
+// DIR/slurm/jobs. Throws std::runtime_error with sbatch's output when sbatch cannot be started or
+// refuses a script.
 SlurmSubmission SubmitSlurmScripts(const SlurmScripts& scripts);
+
+// The jobs of DIR's last submission that squeue still lists (pending or running; an array's tasks
+// as squeue prints them, "123_[2-5]", "123_1"); empty when none is or nothing was submitted. A
+// resubmission while any is listed would run a run twice. Throws std::runtime_error when squeue
+// cannot answer.
+std::vector<std::string> StillQueuedJobs(const std::filesystem::path& dir);
 
 }  // namespace rlbridge::cli

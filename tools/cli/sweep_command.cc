@@ -2,14 +2,15 @@
 // threads (the default) or as a Slurm job array (slurm_launcher.h); `rlbridge sweep-task` is what
 // an array task runs. Both skip runs whose manifest says complete, so the same command resumes.
 //
-// Runs are threads of this process, not `rlbridge run` processes: a run's own start-up is then
-// building its experiment and opening its reports, with no exec, dynamic loading or registry set-up
-// per run (tools/bench/sweep_overhead measures it), and a stop signal reaches every run at once.
-// A run that crashes the process takes the others with it; the restart redoes only the unfinished.
+// Each run is a child process (`rlbridge sweep-task DIR --run I`, sweep_child.h) started from one of
+// --jobs threads: a run that hits a fatal signal then ends only itself, as "failed" with its log,
+// and the sweep goes on. That costs an exec, dynamic loading and registry set-up per run
+// (tests/bench/sweep_bench measures both ways), small against any run worth sweeping.
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -29,8 +30,10 @@
 #include "tools/cli/build_commit.h"
 #include "tools/cli/output_folder.h"
 #include "tools/cli/parameter_flags.h"
+#include "tools/cli/plugins.h"
 #include "tools/cli/setting_flags.h"
 #include "tools/cli/slurm_launcher.h"
+#include "tools/cli/sweep_child.h"
 #include "tools/cli/stderr_log.h"
 #include "tools/cli/stop_signals.h"
 
@@ -59,8 +62,10 @@ Output (--out DIR, default runs/sweep-ENV-AGENT-YYYYmmdd-HHMMSS/): DIR/sweep.jso
   different sweep is refused unless --overwrite (which deletes it first).
 
 Slurm (--launcher slurm): DIR/slurm/array.sh (task i = runs [i*chunk, (i+1)*chunk), only tasks with
-  unfinished runs) and DIR/slurm/aggregate.sh (--dependency=afterany), submitted with sbatch; --dry-run
-  writes and prints them only. DIR and this binary must be visible from every node.
+  unfinished runs) and DIR/slurm/aggregate.sh (--dependency=afterany), submitted with sbatch, their
+  job ids kept in DIR/slurm/jobs; while squeue still lists one of them, submitting DIR again is refused
+  (exit 2, naming them). --dry-run writes and prints the scripts only. DIR, this binary and any
+  --plugin must be visible from every node; the tasks get the same --plugin and RLBRIDGE_PLUGIN_PATH.
 
 Exit codes: 0 every run complete (or submitted), 1 a run failed, 2 bad input, 130/143 stopped.)";
 
@@ -70,6 +75,7 @@ struct SweepFlags : SettingFlags {
   std::string launcher = "local";
   SlurmOptions slurm;
   OutputFlags output;
+  std::vector<std::string> plugins;
 };
 
 SweepIdentity ThisProgram() {
@@ -148,7 +154,8 @@ int RunLocally(const SweepFlags& flags, const SweepFile& sweep, const fs::path& 
   InstallStopSignalHandlers();
   const SweepBatch batch = RunSweepRuns(
       sweep, dir, all, jobs, ThisProgram(), [] { return ReceivedStopSignal() != 0; },
-      ReportFinished(sweep, IncompleteRuns(sweep, dir).size()));
+      ReportFinished(sweep, IncompleteRuns(sweep, dir).size()),
+      ChildProcessRunner(sweep, dir, ThisProgram(), flags.plugins));
   StderrLog().info("rlbridge sweep: {} runs done now, {} complete before, {} failed", batch.completed.size(),
                    batch.skipped.size(), batch.failed.size());
   if (ReceivedStopSignal() == 0) {
@@ -163,9 +170,25 @@ int RunLocally(const SweepFlags& flags, const SweepFile& sweep, const fs::path& 
 }
 
 int LaunchOnSlurm(const SweepFlags& flags, const SweepFile& sweep, const fs::path& dir) {
+  // A run of the last submission that is still queued or running has no manifest yet: submitting
+  // again would run it twice, into the same folder.
+  if (!flags.slurm.dry_run) {
+    if (const std::vector<std::string> queued = StillQueuedJobs(dir); !queued.empty()) {
+      std::string jobs;
+      for (const std::string& job : queued) jobs += (jobs.empty() ? "" : ", ") + job;
+      throw std::invalid_argument(dir.string() + " was submitted before and squeue still lists its job(s) " + jobs +
+                                  "; submitting again would run their runs twice. Wait until they end (or scancel "
+                                  "them), then run the same command again to submit what is left");
+    }
+  }
   const std::vector<std::size_t> incomplete = IncompleteRuns(sweep, dir);
+  // The array tasks load the same plugins: each --plugin by its absolute path, and the plugin path
+  // as it is here, whatever environment the cluster gives a job.
+  SlurmOptions options = flags.slurm;
+  for (const std::string& plugin : flags.plugins) options.plugins.push_back(fs::absolute(plugin).string());
+  if (const char* search_path = std::getenv("RLBRIDGE_PLUGIN_PATH")) options.plugin_path = search_path;
   const SlurmScripts scripts =
-      WriteSlurmScripts(dir, fs::read_symlink("/proc/self/exe"), sweep.runs.size(), incomplete, flags.slurm);
+      WriteSlurmScripts(dir, fs::read_symlink("/proc/self/exe"), sweep.runs.size(), incomplete, options);
   if (flags.slurm.dry_run) {
     for (const fs::path& script : {scripts.array_script, scripts.aggregate_script}) {
       std::ifstream file(script);
@@ -191,6 +214,7 @@ int Sweep(const SweepFlags& flags, const CLI::App& command) {
   SweepFile sweep;
   fs::path dir;
   try {
+    LoadPlugins(flags.plugins);
     sweep = PlanFrom(ConfigFromFlags(flags, command));
     CheckSweepSettings(sweep);
     dir = PrepareSweepFolder(flags, sweep);
@@ -213,7 +237,7 @@ void AddSweepCommand(CLI::App& root, int& exit_code) {
   auto flags = std::make_shared<SweepFlags>();
   CLI::App* command = root.add_subcommand("sweep", "run settings x seeds into one resumable folder, here or on Slurm");
   command->allow_extras();  // --agent.NAME VALUE and friends (parameter_flags.h)
-  command->footer(kSweepFooter);
+  command->footer(std::string(kSweepFooter) + "\n\n" + kPluginFooter);
   command->add_option("--sweep", flags->sweeps, "PATH=V1,V2,...: an axis of the sweep, repeatable (cartesian product)");
   command->add_option("--env", flags->environment, "environment name (`rlbridge list`)");
   command->add_option("--agent", flags->agent, "agent name (`rlbridge list`)");
@@ -240,6 +264,7 @@ void AddSweepCommand(CLI::App& root, int& exit_code) {
   command->add_flag("--dry-run", flags->slurm.dry_run,
                     "with --launcher slurm: write and print the scripts, submit nothing");
   AddOutputFlags(*command, flags->output);
+  AddPluginFlag(*command, flags->plugins);
   for (CLI::Option* option : command->get_options())
     if (option->get_name() != "--report" && option->get_name() != "--param" && option->get_name() != "--sweep" &&
         option->get_name() != "--sbatch-arg")
@@ -249,24 +274,45 @@ void AddSweepCommand(CLI::App& root, int& exit_code) {
 
 struct TaskFlags {
   std::string dir;
-  std::size_t task = 0;
+  std::optional<std::size_t> task;
+  std::optional<std::size_t> run;
   int chunk = 1;
   int jobs = 1;
   std::string log;
+  std::vector<std::string> plugins;
 };
+
+// --run I: the child process of one run (sweep_child.h), in this process, whatever its manifest said.
+int RunHere(const SweepFile& sweep, const TaskFlags& flags) {
+  if (*flags.run >= sweep.runs.size()) {
+    std::cerr << "rlbridge sweep-task: --run " << *flags.run << " is not in the " << sweep.runs.size() << " runs of "
+              << flags.dir << "\n";
+    return kExitBadInput;
+  }
+  InstallStopSignalHandlers();
+  const RunManifest manifest =
+      RunSweepRun(sweep, *flags.run, flags.dir, ThisProgram(), [] { return ReceivedStopSignal() != 0; });
+  return manifest.exit_status;
+}
 
 // One Slurm array task (or any share of a sweep): runs [task*chunk, (task+1)*chunk) that are not complete.
 int SweepTask(const TaskFlags& flags) {
   SweepFile sweep;
   try {
+    LoadPlugins(flags.plugins);
     sweep = ReadSweepFile(flags.dir);
   } catch (const std::exception& e) {
     std::cerr << "rlbridge sweep-task: " << e.what() << "\n";
     return kExitBadInput;
   }
-  const std::size_t first = flags.task * static_cast<std::size_t>(flags.chunk);
+  if (flags.run) return RunHere(sweep, flags);
+  if (!flags.task) {
+    std::cerr << "rlbridge sweep-task: give --task N (an array task's share) or --run I (one run, here)\n";
+    return kExitBadInput;
+  }
+  const std::size_t first = *flags.task * static_cast<std::size_t>(flags.chunk);
   if (first >= sweep.runs.size()) {
-    std::cerr << "rlbridge sweep-task: task " << flags.task << " x chunk " << flags.chunk << " starts past the "
+    std::cerr << "rlbridge sweep-task: task " << *flags.task << " x chunk " << flags.chunk << " starts past the "
               << sweep.runs.size() << " runs of " << flags.dir << "\n";
     return kExitBadInput;
   }
@@ -277,14 +323,14 @@ int SweepTask(const TaskFlags& flags) {
     // Where this attempt's output goes, for `rlbridge aggregate` to point at if the task dies.
     fs::create_directories(fs::path(flags.dir) / sweep.runs[i].folder);
     std::ofstream(fs::path(flags.dir) / sweep.runs[i].folder / kRunLogFile, std::ios::app)
-        << UtcTimestamp() << " task " << flags.task << " on " << ThisProgram().host << ": output in " << flags.log
+        << UtcTimestamp() << " task " << *flags.task << " on " << ThisProgram().host << ": output in " << flags.log
         << "\n";
   }
   InstallStopSignalHandlers();
   const SweepBatch batch = RunSweepRuns(
       sweep, flags.dir, indices, flags.jobs, ThisProgram(), [] { return ReceivedStopSignal() != 0; },
-      ReportFinished(sweep, indices.size()));
-  StderrLog().info("rlbridge sweep-task {}: {} runs done, {} complete before, {} failed", flags.task,
+      ReportFinished(sweep, indices.size()), ChildProcessRunner(sweep, flags.dir, ThisProgram(), flags.plugins));
+  StderrLog().info("rlbridge sweep-task {}: {} runs done, {} complete before, {} failed", *flags.task,
                    batch.completed.size(), batch.skipped.size(), batch.failed.size());
   return Finish(batch, flags.dir);
 }
@@ -293,10 +339,14 @@ void AddSweepTaskCommand(CLI::App& root, int& exit_code) {
   auto flags = std::make_shared<TaskFlags>();
   CLI::App* command = root.add_subcommand("sweep-task", "run one Slurm array task's share of a sweep folder");
   command->add_option("dir", flags->dir, "the sweep folder (holding sweep.json)")->required();
-  command->add_option("--task", flags->task, "task index (SLURM_ARRAY_TASK_ID)")->required();
+  command->add_option("--task", flags->task, "task index (SLURM_ARRAY_TASK_ID)");
+  command->add_option("--run", flags->run, "run only this run (index in sweep.json), in this process; what each "
+                                           "run's child process is")->excludes("--task");
   command->add_option("--chunk", flags->chunk, "runs per task")->check(CLI::PositiveNumber);
   command->add_option("--jobs", flags->jobs, "runs at a time (default 1)")->check(CLI::PositiveNumber);
   command->add_option("--log", flags->log, "this task's output file, noted in each run's run.log");
+  AddPluginFlag(*command, flags->plugins);
+  command->footer(kPluginFooter);
   command->callback([flags, &exit_code] { exit_code = SweepTask(*flags); });
 }
 
