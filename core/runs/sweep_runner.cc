@@ -113,12 +113,15 @@ RunManifest RunSweepRun(const SweepFile& sweep, std::size_t index, const std::fi
   return EndRun(run, folder, std::move(manifest));
 }
 
-RunManifest RecordRunFailure(const SweepFile& sweep, std::size_t index, const std::filesystem::path& dir,
-                             const SweepIdentity& identity, const std::string& error) {
+RunManifest RecordRunEnd(const SweepFile& sweep, std::size_t index, const std::filesystem::path& dir,
+                         const SweepIdentity& identity, const std::string& status, const std::string& error) {
   const SweepRun& run = sweep.runs.at(index);
   RunManifest manifest = StartManifest(sweep, run, identity);
-  if (const auto started = ReadManifest(dir / run.folder)) manifest.start = started->start;
-  manifest.status = "failed";
+  try {
+    if (const auto started = ReadManifest(dir / run.folder)) manifest.start = started->start;
+  } catch (const std::runtime_error&) {  // unreadable: the start time is then unknown, the end is what matters
+  }
+  manifest.status = status;
   manifest.error = error;
   return EndRun(run, dir / run.folder, std::move(manifest));
 }

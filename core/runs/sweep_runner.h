@@ -58,10 +58,11 @@ using RunFinished = std::function<void(std::size_t index, const RunManifest& man
 RunManifest RunSweepRun(const SweepFile& sweep, std::size_t index, const std::filesystem::path& dir,
                         const SweepIdentity& identity, const std::function<bool()>& stop_requested = {});
 
-// For a run whose process died before its manifest said how it ended (a fatal signal): a "failed"
-// manifest with `error`, and the line in its run.log.
-RunManifest RecordRunFailure(const SweepFile& sweep, std::size_t index, const std::filesystem::path& dir,
-                             const SweepIdentity& identity, const std::string& error);
+// For a run whose process died before its manifest said how it ended (a fatal signal, or a stop
+// signal sent twice): its manifest with `status` ("failed" or "stopped") and `error`, and the line
+// in its run.log.
+RunManifest RecordRunEnd(const SweepFile& sweep, std::size_t index, const std::filesystem::path& dir,
+                         const SweepIdentity& identity, const std::string& status, const std::string& error);
 
 // How RunSweepRuns runs one run: RunSweepRun by default; a launcher may run it in a child process
 // instead, so that a run that crashes ends only itself.

@@ -99,19 +99,23 @@ TEST_F(CliSweepTest, ASweepKilledMidwayRunsOnlyTheMissingRunsWhenRestarted) {
   const std::vector<std::string> sweep{"sweep",  "--agent", "q-learning", "--env", "grid",  "--episodes", "3000",
                                        "--runs", "6",       "--jobs",     "1",     "--out", "k"};
   const pid_t pid = Start(RLBRIDGE_BINARY, sweep);
-  // Readiness, not a delay: poll until two runs have their manifests, then SIGKILL (no clean-up).
+  // Readiness, not a delay: poll until two runs have complete manifests, then SIGKILL (no clean-up).
+  const auto complete_manifests = [&] {
+    auto manifests = Manifests("k");
+    std::erase_if(manifests, [](const auto& entry) { return entry.second.find("\"status\": \"complete\"") == std::string::npos; });
+    return manifests;
+  };
   for (;;) {
-    if (Manifests("k").size() >= 2) break;
+    if (complete_manifests().size() >= 2) break;
     int status = 0;
     ASSERT_NE(waitpid(pid, &status, WNOHANG), pid) << "the sweep ended before it could be killed";
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   kill(pid, SIGKILL);
   EXPECT_EQ(Wait(pid).exit_code, 128 + SIGKILL);
-  const auto before = Manifests("k");
+  const auto before = complete_manifests();  // the run that was running says so, or stopped
   ASSERT_GE(before.size(), 2u);
   ASSERT_LT(before.size(), 6u) << "every run finished before the kill; the test proves nothing";
-  for (const auto& [folder, text] : before) EXPECT_THAT(text, HasSubstr("\"status\": \"complete\"")) << folder;
 
   const Finished restart = Rlbridge(sweep);
   ASSERT_EQ(restart.exit_code, 0) << restart.stderr_text;

@@ -92,9 +92,9 @@ TEST_F(ServerSessionTest, RelaysAFullExchangeAndEndsWithTermWhenTheExperimentClo
 TEST_F(ServerSessionTest, AtANormalEndTheAgentReceivesKRLTermBeforeTheEnvironment) {
   ServerThread server;
   Trio trio(server.port());
-  trio.Init();
-  trio.agent.StampArrivals();
+  trio.agent.StampArrivals();  // early: the kernel may turn stamping on a moment after it is asked
   trio.env.StampArrivals();
+  trio.Init();
   trio.experiment.Close();
   std::int32_t agent_code = 0, env_code = 0;
   const std::int64_t agent_at = trio.agent.NextArrivalNanoseconds(agent_code);

@@ -69,18 +69,28 @@ SweepRunner ChildProcessRunner(const SweepFile& sweep, const fs::path& dir, cons
     posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
     posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
     pid_t pid = 0;
-    const int error = posix_spawn(&pid, program.c_str(), &actions, nullptr, args.data(), environ);
+    // Its own process group: Ctrl-C at a terminal reaches only this process, which passes it on once.
+    posix_spawnattr_t attributes;
+    posix_spawnattr_init(&attributes);
+    posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
+    posix_spawnattr_setpgroup(&attributes, 0);
+    const int error = posix_spawn(&pid, program.c_str(), &actions, &attributes, args.data(), environ);
+    posix_spawnattr_destroy(&attributes);
     posix_spawn_file_actions_destroy(&actions);
     if (error != 0)
-      return RecordRunFailure(sweep, index, dir, identity,
-                              "cannot start the run's process " + program + ": " + std::strerror(error));
+      return RecordRunEnd(sweep, index, dir, identity, "failed",
+                          "cannot start the run's process " + program + ": " + std::strerror(error));
     const int status = WaitForChild(pid);
     try {
       const auto manifest = ReadManifest(folder);
       if (manifest && manifest->status != "running" && WIFEXITED(status)) return *manifest;
     } catch (const std::runtime_error&) {  // a manifest that does not parse: the child's end is unknown
     }
-    return RecordRunFailure(sweep, index, dir, identity, HowItDied(status) + "; its output is in " + log);
+    // A stop signal that reached the child twice (from us and from Slurm) ends it at once: stopped.
+    const bool stopped = ReceivedStopSignal() != 0 && WIFSIGNALED(status) &&
+                         (WTERMSIG(status) == SIGINT || WTERMSIG(status) == SIGTERM);
+    return RecordRunEnd(sweep, index, dir, identity, stopped ? "stopped" : "failed",
+                        HowItDied(status) + "; its output is in " + log);
   };
 }
 

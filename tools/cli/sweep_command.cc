@@ -6,6 +6,7 @@
 // --jobs threads: a run that hits a fatal signal then ends only itself, as "failed" with its log,
 // and the sweep goes on. That costs an exec, dynamic loading and registry set-up per run
 // (tests/bench/sweep_bench measures both ways), small against any run worth sweeping.
+#include <sys/prctl.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -290,6 +291,8 @@ int RunHere(const SweepFile& sweep, const TaskFlags& flags) {
     return kExitBadInput;
   }
   InstallStopSignalHandlers();
+  // A sweep killed outright takes its runs with it (each stops between steps, as on SIGTERM).
+  prctl(PR_SET_PDEATHSIG, SIGTERM);
   const RunManifest manifest =
       RunSweepRun(sweep, *flags.run, flags.dir, ThisProgram(), [] { return ReceivedStopSignal() != 0; });
   return manifest.exit_status;
