@@ -408,9 +408,9 @@ void AddPresentCommand(CLI::App& root, int& exit_code) {
                       "int-int, double-int or double-double: which registration to pair when both names exist for "
                       "several (random, actor-critic); default: the one they share");
   AddOutputFlags(*command, flags->output);
-  AddPluginFlag(*command, flags->plugins);
   for (CLI::Option* option : command->get_options())
     if (option->get_name() != "--param") option->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  AddPluginFlag(*command, flags->plugins);  // after: repeatable, every file loads
   command->callback([flags, command, &exit_code] { exit_code = Present(*flags, *command); });
 }
 

@@ -265,11 +265,11 @@ void AddSweepCommand(CLI::App& root, int& exit_code) {
   command->add_flag("--dry-run", flags->slurm.dry_run,
                     "with --launcher slurm: write and print the scripts, submit nothing");
   AddOutputFlags(*command, flags->output);
-  AddPluginFlag(*command, flags->plugins);
   for (CLI::Option* option : command->get_options())
     if (option->get_name() != "--report" && option->get_name() != "--param" && option->get_name() != "--sweep" &&
         option->get_name() != "--sbatch-arg")
       option->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  AddPluginFlag(*command, flags->plugins);  // after: repeatable, every file loads
   command->callback([flags, command, &exit_code] { exit_code = Sweep(*flags, *command); });
 }
 
