@@ -467,7 +467,7 @@ TEST_F(UiFixture, ForeignOriginsAndForeignHostNamesAreRefused) {
 TEST_F(UiFixture, AnOriginThatOnlyStartsWithOurAddressIsRefused) {
   StartServer();
   const std::string ours = "http://127.0.0.1:" + std::to_string(port_);
-  for (const std::string& origin : {ours + ".evil.example", ours + "0", ours + "/", "http://127.0.0.1"}) {
+  for (const std::string& origin : {ours + ".evil.example", ours + "0", ours + "/", std::string("http://127.0.0.1")}) {
     const auto response = Http(port_, "POST", "/api/experiments", R"({"agent":"q-learning","environment":"grid"})",
                                {{"Origin", origin}, {"Content-Type", "application/json"}});
     EXPECT_EQ(response.status, 403u) << "Origin " << origin;
