@@ -5,6 +5,11 @@ project(rlbridge VERSION 0.1.0 LANGUAGES CXX)
 set(RLBRIDGE_SANITIZE "" CACHE STRING "Sanitizers to build with: empty, 'address,undefined' or 'thread'")
 option(RLBRIDGE_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(RLBRIDGE_BENCHMARKS "Build the Google Benchmark programs" ON)
+# scikit-build-core (pip install . at the repository root, pyproject.toml) defines SKBUILD: then only
+# the libraries the Python module rlbridge._native needs are built, no tests, tools or benchmarks.
+if(DEFINED SKBUILD)
+  set(RLBRIDGE_BENCHMARKS OFF CACHE BOOL "" FORCE)
+endif()
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -64,10 +69,17 @@ add_subdirectory(core)
 add_subdirectory(environments)
 add_subdirectory(environments/presenters)
 add_subdirectory(agents)
-add_subdirectory(proxies)
-add_subdirectory(tools)
-add_subdirectory(tests)
+# The native Python module rlbridge._native (python/native): under scikit-build-core, and in a
+# normal build whenever the venv has nanobind, so the Python tests run against this build's libraries.
+add_subdirectory(python/native)
+if(NOT DEFINED SKBUILD)
+  add_subdirectory(proxies)
+  add_subdirectory(tools)
+  add_subdirectory(tests)
+endif()
 
 # Generated headers (version, plugin stamp, commit), then install rules, the CMake package and CPack.
 include(cmake/rlbridgeVersion.cmake)
-include(cmake/rlbridgeInstall.cmake)
+if(NOT DEFINED SKBUILD)  # the wheel holds the Python package alone (python/native installs it)
+  include(cmake/rlbridgeInstall.cmake)
+endif()

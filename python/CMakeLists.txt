@@ -49,3 +49,26 @@ rlbridge_add_python_test(python_codec_numpy ${numpy_python} "python"
 # the core with the installed package (about 10 s).
 rlbridge_add_python_test(python_codec_pip_install ${pip_python} "python"
   MODULES test_pip_install ENV RLBRIDGE_PIP_PYTHON=${pip_python} RLBRIDGE_REQUIRE_PIP=1)
+
+# The native module rlbridge (python/rlbridge + rlbridge._native, python/native): pytest in the
+# project venv against this build's module (RLBRIDGE_NATIVE_DIR) and this checkout's Python files.
+# "python" only: the module is not built under the sanitizers.
+if(TARGET _native)
+  set(native_env PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR} RLBRIDGE_NATIVE_DIR=$<TARGET_FILE_DIR:_native>
+      PYTHONDONTWRITEBYTECODE=1)
+  if(TARGET rlbridge_test_plugin_corridor)
+    list(APPEND native_env RLBRIDGE_TEST_PLUGIN=$<TARGET_FILE:rlbridge_test_plugin_corridor>)
+  endif()
+  # The registry, every environment through Gymnasium's check_env, make/make_vec, bad input.
+  add_test(NAME python_native_module
+           COMMAND ${RLBRIDGE_VENV_PYTHON} -m pytest -q -p no:cacheprovider ${test_dir}/native_module
+           WORKING_DIRECTORY ${test_dir}/native_module)
+  set_tests_properties(python_native_module PROPERTIES LABELS "python" ENVIRONMENT "${native_env}")
+  # `pip install --no-build-isolation .` of the repository into a fresh venv (the project venv's
+  # packages as its build and run dependencies), reusing BUILD/skbuild, the build folder the setup
+  # scripts' install leaves; then `gymnasium.make("rlbridge/grid-v0")` in a fresh interpreter.
+  add_test(NAME python_native_pip_install
+           COMMAND ${RLBRIDGE_VENV_PYTHON} -m pytest -q -p no:cacheprovider ${test_dir}/native_pip_install)
+  set_tests_properties(python_native_pip_install PROPERTIES LABELS "python;slow" TIMEOUT 1500
+                       ENVIRONMENT "RLBRIDGE_SOURCE_DIR=${PROJECT_SOURCE_DIR};RLBRIDGE_SKBUILD_DIR=${CMAKE_BINARY_DIR}/skbuild;PYTHONDONTWRITEBYTECODE=1")
+endif()

@@ -1,0 +1,11 @@
+// The parts of the rlbridge._native module, each binding one area (python/native/*.cc).
+#pragma once
+
+#include <nanobind/nanobind.h>
+
+namespace rlbridge::python {
+
+void BindRegistry(nanobind::module_& module);     // registry_bindings.cc
+void BindEnvironments(nanobind::module_& module); // module.cc
+
+}  // namespace rlbridge::python

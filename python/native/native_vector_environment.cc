@@ -1,0 +1,78 @@
+#include "python/native/native_vector_environment.h"
+
+#include <stdexcept>
+
+namespace rlbridge::python {
+
+NativeVectorEnvironment::NativeVectorEnvironment(const std::string& name,
+                                                 const std::map<std::string, std::string>& parameters,
+                                                 int num_envs, std::int64_t max_episode_steps)
+    : max_episode_steps_(max_episode_steps) {
+  if (num_envs < 1 || num_envs > 65536)
+    throw std::invalid_argument("num_envs " + std::to_string(num_envs) + " is outside [1, 65536]");
+  if (max_episode_steps < 0)
+    throw std::invalid_argument("max_episode_steps " + std::to_string(max_episode_steps) + " is negative");
+  for (int i = 0; i < num_envs; ++i) environments_.push_back(NativeEnvironment::Make(name, parameters));
+  const std::size_t n = environments_.size();
+  const std::size_t cells = n * Spaces().observation.size();
+  if (IntObservations())
+    int_observations_.assign(cells, 0);
+  else
+    double_observations_.assign(cells, 0);
+  rewards_.assign(n, 0);
+  terminated_ = std::make_unique<bool[]>(n);
+  truncated_ = std::make_unique<bool[]>(n);
+  episode_steps_.assign(n, 0);
+  needs_reset_.assign(n, 1);
+}
+
+void* NativeVectorEnvironment::ObservationRow(std::size_t i) {
+  const std::size_t offset = i * Spaces().observation.size();
+  return IntObservations() ? static_cast<void*>(int_observations_.data() + offset) : double_observations_.data() + offset;
+}
+
+void NativeVectorEnvironment::Reset(const std::vector<std::optional<std::uint64_t>>& seeds, std::uint64_t fallback) {
+  if (seeds.size() != environments_.size())
+    throw std::invalid_argument(std::to_string(seeds.size()) + " seeds for " + std::to_string(environments_.size()) +
+                                " environments");
+  for (std::size_t i = 0; i < environments_.size(); ++i) {
+    if (seeds[i])
+      environments_[i]->Seed(*seeds[i]);
+    else if (!environments_[i]->Seeded())
+      environments_[i]->Seed(fallback + i);
+    environments_[i]->Reset(ObservationRow(i));
+    rewards_[i] = 0;
+    terminated_[i] = truncated_[i] = false;
+    episode_steps_[i] = 0;
+    needs_reset_[i] = 0;
+  }
+}
+
+void NativeVectorEnvironment::Step(const void* actions) {
+  const std::size_t action_size = Spaces().action.size();
+  auto action_row = [&](std::size_t i) -> const void* {
+    if (IntActions()) return static_cast<const std::int64_t*>(actions) + i * action_size;
+    return static_cast<const double*>(actions) + i * action_size;
+  };
+  for (std::size_t i = 0; i < environments_.size(); ++i)
+    if (!needs_reset_[i]) environments_[i]->CheckAction(action_row(i));
+  for (std::size_t i = 0; i < environments_.size(); ++i) {
+    NativeEnvironment& environment = *environments_[i];
+    if (needs_reset_[i]) {
+      environment.Reset(ObservationRow(i));
+      rewards_[i] = 0;
+      terminated_[i] = truncated_[i] = false;
+      episode_steps_[i] = 0;
+      needs_reset_[i] = 0;
+      continue;
+    }
+    bool terminal = false;
+    rewards_[i] = environment.Step(action_row(i), ObservationRow(i), terminal);
+    ++episode_steps_[i];
+    terminated_[i] = terminal;
+    truncated_[i] = max_episode_steps_ > 0 && episode_steps_[i] >= max_episode_steps_;
+    needs_reset_[i] = terminated_[i] || truncated_[i];
+  }
+}
+
+}  // namespace rlbridge::python

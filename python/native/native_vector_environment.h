@@ -1,0 +1,57 @@
+// N environments of one name stepped together in C++, for Gymnasium's VectorEnv
+// (python/rlbridge/vector.py). Every output lives in buffers allocated once here, which Python
+// sees as NumPy arrays without copies; Step allocates nothing. Autoreset is Gymnasium 1.x's
+// NEXT_STEP mode: the step after a sub-environment ended resets it instead of acting, returning
+// its first observation with reward 0 and neither flag set.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "python/native/native_environment.h"
+
+namespace rlbridge::python {
+
+class NativeVectorEnvironment {
+ public:
+  // max_episode_steps: an episode that reaches it ends as truncated (Gymnasium's TimeLimit); 0: no limit.
+  NativeVectorEnvironment(const std::string& name, const std::map<std::string, std::string>& parameters,
+                          int num_envs, std::int64_t max_episode_steps);
+
+  int NumEnvs() const { return static_cast<int>(environments_.size()); }
+  const NativeSpaces& Spaces() const { return environments_.front()->Spaces(); }
+  NativeEnvironment& At(int i) { return *environments_.at(static_cast<std::size_t>(i)); }
+  bool IntObservations() const { return Spaces().problem_type.state == ElementType::kInt; }
+  bool IntActions() const { return Spaces().problem_type.action == ElementType::kInt; }
+
+  // Reseeds sub-environment i with seeds[i] where given (unseeded ones get one from `fallback`'s
+  // stream on first use), then starts every episode.
+  void Reset(const std::vector<std::optional<std::uint64_t>>& seeds, std::uint64_t fallback);
+  // actions: NumEnvs() x action dimensions, int64 or double as the problem type says, checked first
+  // (one bad action steps nothing).
+  void Step(const void* actions);
+
+  // The output buffers, row i for sub-environment i.
+  void* Observations() { return IntObservations() ? static_cast<void*>(int_observations_.data()) : double_observations_.data(); }
+  double* Rewards() { return rewards_.data(); }
+  bool* Terminated() { return terminated_.get(); }
+  bool* Truncated() { return truncated_.get(); }
+
+ private:
+  void* ObservationRow(std::size_t i);
+
+  std::vector<std::unique_ptr<NativeEnvironment>> environments_;
+  std::int64_t max_episode_steps_;
+  std::vector<std::int64_t> int_observations_;
+  std::vector<double> double_observations_;
+  std::vector<double> rewards_;
+  std::unique_ptr<bool[]> terminated_, truncated_;  // std::vector<bool> has no bool* storage
+  std::vector<std::int64_t> episode_steps_;
+  std::vector<char> needs_reset_;
+};
+
+}  // namespace rlbridge::python
