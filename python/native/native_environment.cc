@@ -1,6 +1,7 @@
 #include "python/native/native_environment.h"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "core/parameter.h"
@@ -125,6 +126,16 @@ std::unique_ptr<NativeEnvironment> NativeEnvironment::Make(const std::string& na
 void NativeEnvironment::Seed(std::uint64_t seed) {
   rng_ = std::make_unique<SeededRng>(seed, "environment");
   Environment().BindRng(*rng_);
+  // The seeding hook of environments that reproduce a Gymnasium one (the classic control ones): an
+  // int parameter gymnasium_seed seeds their starts as Gymnasium's reset(seed=s) does. It applies a
+  // value that differs from the last one, so -1 first makes reset(seed=s) twice start alike.
+  ParameterBase* hook = Environment().Parameters().Find("gymnasium_seed");
+  if (hook && hook->TypeName() == "int" && seed <= static_cast<std::uint64_t>(std::numeric_limits<int>::max())) {
+    hook->SetText("-1");
+    Environment().ParametersChanged();
+    hook->SetText(std::to_string(seed));
+    Environment().ParametersChanged();
+  }
 }
 
 std::vector<std::pair<std::string, std::optional<double>>> NativeEnvironment::Reported() const {

@@ -57,7 +57,8 @@ class RlbridgeVectorEnv(VectorEnv):
         self._started = False
 
     def reset(self, *, seed: int | Sequence[int | None] | None = None, options: dict[str, Any] | None = None):
-        super().reset(seed=seed)
+        # The VectorEnv's own generator (fallback seeds) takes an int seed only; a list seeds each.
+        super().reset(seed=int(seed) if isinstance(seed, (int, np.integer)) else None)
         if seed is None:
             seeds = [None] * self.num_envs
         elif isinstance(seed, (int, np.integer)):

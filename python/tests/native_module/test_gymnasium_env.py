@@ -113,9 +113,9 @@ def test_render_returns_the_presenters_picture():
     assert len(np.unique(frame.reshape(-1, 3), axis=0)) > 2  # a drawing, not a blank canvas
 
 
-def test_render_without_a_presenter_or_mode_is_refused_clearly():
-    with pytest.raises(ValueError, match="render_mode"):
-        gymnasium.make("rlbridge/grid-v0", render_mode="human")
+def test_a_render_mode_other_than_rgb_array_is_refused_clearly():
+    with pytest.raises(ValueError, match="render_mode 'ansi' is not one of"):
+        rlbridge.RlbridgeEnv("grid", render_mode="ansi")
 
 
 class TestBadActions:
