@@ -18,4 +18,6 @@ configure_file(${CMAKE_CURRENT_LIST_DIR}/build_commit.h.in ${RLBRIDGE_GENERATED_
 
 target_include_directories(rlbridge_core PUBLIC $<BUILD_INTERFACE:${RLBRIDGE_GENERATED_DIR}>)
 target_include_directories(rlbridge_plugin INTERFACE $<BUILD_INTERFACE:${RLBRIDGE_GENERATED_DIR}>)
-target_include_directories(rlbridge PRIVATE ${RLBRIDGE_GENERATED_DIR})
+if(TARGET rlbridge)  # not under scikit-build-core (SKBUILD), which builds the Python module alone
+  target_include_directories(rlbridge PRIVATE ${RLBRIDGE_GENERATED_DIR})
+endif()

@@ -156,9 +156,11 @@ void BindEnvironments(nb::module_& module) {
 
   nb::class_<NativeVectorEnvironment>(module, "VectorEnvironment",
                                       "N environments of one name stepped in C++ into preallocated arrays.")
-      .def(nb::init<const std::string&, const std::map<std::string, std::string>&, int, std::int64_t>(),
-           nb::arg("name"), nb::arg("parameters"), nb::arg("num_envs"), nb::arg("max_episode_steps") = 0)
+      .def(nb::init<const std::string&, const std::map<std::string, std::string>&, int, std::int64_t, int>(),
+           nb::arg("name"), nb::arg("parameters"), nb::arg("num_envs"), nb::arg("max_episode_steps") = 0,
+           nb::arg("threads") = 1)
       .def_prop_ro("num_envs", &NativeVectorEnvironment::NumEnvs)
+      .def_prop_ro("threads", &NativeVectorEnvironment::Threads)
       .def_prop_ro("spaces", [](NativeVectorEnvironment& self) { return SpacesDict(self.Spaces()); })
       .def("reset",
            [](NativeVectorEnvironment& self, const std::vector<std::optional<std::uint64_t>>& seeds,

@@ -1,13 +1,15 @@
 #include "python/native/native_vector_environment.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace rlbridge::python {
 
 NativeVectorEnvironment::NativeVectorEnvironment(const std::string& name,
                                                  const std::map<std::string, std::string>& parameters,
-                                                 int num_envs, std::int64_t max_episode_steps)
+                                                 int num_envs, std::int64_t max_episode_steps, int threads)
     : max_episode_steps_(max_episode_steps) {
+  if (threads < 1 || threads > 256) throw std::invalid_argument("num_threads " + std::to_string(threads) + " is outside [1, 256]");
   if (num_envs < 1 || num_envs > 65536)
     throw std::invalid_argument("num_envs " + std::to_string(num_envs) + " is outside [1, 65536]");
   if (max_episode_steps < 0)
@@ -24,6 +26,18 @@ NativeVectorEnvironment::NativeVectorEnvironment(const std::string& name,
   truncated_ = std::make_unique<bool[]>(n);
   episode_steps_.assign(n, 0);
   needs_reset_.assign(n, 1);
+  threads = std::min<int>(threads, num_envs);
+  if (threads > 1)
+    pool_ = std::make_unique<StepPool>(threads, [this, threads](int slice) {
+      const std::size_t count = environments_.size();
+      StepRange(count * static_cast<std::size_t>(slice) / threads, count * static_cast<std::size_t>(slice + 1) / threads);
+    });
+}
+
+const void* NativeVectorEnvironment::ActionRow(std::size_t i) const {
+  const std::size_t action_size = Spaces().action.size();
+  if (IntActions()) return static_cast<const std::int64_t*>(actions_) + i * action_size;
+  return static_cast<const double*>(actions_) + i * action_size;
 }
 
 void* NativeVectorEnvironment::ObservationRow(std::size_t i) {
@@ -49,14 +63,17 @@ void NativeVectorEnvironment::Reset(const std::vector<std::optional<std::uint64_
 }
 
 void NativeVectorEnvironment::Step(const void* actions) {
-  const std::size_t action_size = Spaces().action.size();
-  auto action_row = [&](std::size_t i) -> const void* {
-    if (IntActions()) return static_cast<const std::int64_t*>(actions) + i * action_size;
-    return static_cast<const double*>(actions) + i * action_size;
-  };
+  actions_ = actions;
   for (std::size_t i = 0; i < environments_.size(); ++i)
-    if (!needs_reset_[i]) environments_[i]->CheckAction(action_row(i));
-  for (std::size_t i = 0; i < environments_.size(); ++i) {
+    if (!needs_reset_[i]) environments_[i]->CheckAction(ActionRow(i));
+  if (pool_)
+    pool_->Run();
+  else
+    StepRange(0, environments_.size());
+}
+
+void NativeVectorEnvironment::StepRange(std::size_t begin, std::size_t end) {
+  for (std::size_t i = begin; i < end; ++i) {
     NativeEnvironment& environment = *environments_[i];
     if (needs_reset_[i]) {
       environment.Reset(ObservationRow(i));
@@ -67,7 +84,7 @@ void NativeVectorEnvironment::Step(const void* actions) {
       continue;
     }
     bool terminal = false;
-    rewards_[i] = environment.Step(action_row(i), ObservationRow(i), terminal);
+    rewards_[i] = environment.Step(ActionRow(i), ObservationRow(i), terminal);
     ++episode_steps_[i];
     terminated_[i] = terminal;
     truncated_[i] = max_episode_steps_ > 0 && episode_steps_[i] >= max_episode_steps_;

@@ -13,14 +13,17 @@
 #include <vector>
 
 #include "python/native/native_environment.h"
+#include "python/native/step_pool.h"
 
 namespace rlbridge::python {
 
 class NativeVectorEnvironment {
  public:
   // max_episode_steps: an episode that reaches it ends as truncated (Gymnasium's TimeLimit); 0: no limit.
+  // threads: how many threads step slices of the environments (1: the caller's alone).
   NativeVectorEnvironment(const std::string& name, const std::map<std::string, std::string>& parameters,
-                          int num_envs, std::int64_t max_episode_steps);
+                          int num_envs, std::int64_t max_episode_steps, int threads = 1);
+  int Threads() const { return pool_ ? pool_->Threads() : 1; }
 
   int NumEnvs() const { return static_cast<int>(environments_.size()); }
   const NativeSpaces& Spaces() const { return environments_.front()->Spaces(); }
@@ -43,6 +46,8 @@ class NativeVectorEnvironment {
 
  private:
   void* ObservationRow(std::size_t i);
+  const void* ActionRow(std::size_t i) const;
+  void StepRange(std::size_t begin, std::size_t end);
 
   std::vector<std::unique_ptr<NativeEnvironment>> environments_;
   std::int64_t max_episode_steps_;
@@ -52,6 +57,8 @@ class NativeVectorEnvironment {
   std::unique_ptr<bool[]> terminated_, truncated_;  // std::vector<bool> has no bool* storage
   std::vector<std::int64_t> episode_steps_;
   std::vector<char> needs_reset_;
+  const void* actions_ = nullptr;  // the current Step's, read by every slice
+  std::unique_ptr<StepPool> pool_;
 };
 
 }  // namespace rlbridge::python

@@ -25,10 +25,13 @@ class RlbridgeVectorEnv(VectorEnv):
 
     ``copy=False`` (the default) returns the native output arrays themselves: no allocation per step,
     but the next ``step``/``reset`` overwrites them, so copy what you keep. ``copy=True`` returns
-    fresh arrays, as SyncVectorEnv does by default."""
+    fresh arrays, as SyncVectorEnv does by default. ``num_threads`` threads step slices of the
+    environments (1 by default: on small N or cheap environments the hand-over costs more than it
+    saves; tests/bench/python/env_step_speed.py measures both). Results do not depend on it."""
 
     def __init__(self, name: str, num_envs: int = 1, max_episode_steps: int | None = None,
-                 render_mode: str | None = None, copy: bool = False, **parameters: Any) -> None:
+                 render_mode: str | None = None, copy: bool = False, num_threads: int = 1,
+                 **parameters: Any) -> None:
         if render_mode is not None:
             raise ValueError(f"{name}: the native vector environment does not render; use "
                              f"vectorization_mode='sync' for render_mode={render_mode!r}")
@@ -36,7 +39,7 @@ class RlbridgeVectorEnv(VectorEnv):
             raise TypeError(f"num_envs must be an int, got {num_envs!r}")
         self.name = name
         self._native = _native.VectorEnvironment(name, parameters_to_text(parameters), int(num_envs),
-                                                 int(max_episode_steps or 0))
+                                                 int(max_episode_steps or 0), int(num_threads))
         self.num_envs = int(num_envs)
         self.metadata = {"autoreset_mode": AutoresetMode.NEXT_STEP, "render_modes": []}
         self.render_mode = None

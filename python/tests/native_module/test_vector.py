@@ -110,3 +110,17 @@ class TestBadVectorInput:
         envs = gymnasium.make_vec("rlbridge/grid-v0", num_envs=2, vectorization_mode="vector_entry_point")
         with pytest.raises(RuntimeError, match="reset"):
             envs.step(np.array([0, 0]))
+
+
+def test_threads_step_the_same_trajectories():
+    runs = []
+    for threads in (1, 3):
+        envs = gymnasium.make_vec("rlbridge/grid-v0", num_envs=7, vectorization_mode="vector_entry_point",
+                                  max_episode_steps=20, num_threads=threads, copy=True)
+        assert envs.unwrapped._native.threads == threads
+        envs.reset(seed=9)
+        envs.action_space.seed(9)
+        runs.append([envs.step(envs.action_space.sample())[:4] for _ in range(100)])
+    for one, three in zip(*runs):
+        for a, b in zip(one, three):
+            np.testing.assert_array_equal(a, b)
