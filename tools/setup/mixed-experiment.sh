@@ -1,16 +1,19 @@
 #!/usr/bin/env bash
-# The main job: a real mixed-language RL-Glue experiment on loopback.
-#   rlbridge core              the RL-Glue core (C++), on a free port
-#   rlbridge serve-env grid    the environment daemon (C++ Grid world, Cichosz PhD map)
-#   rlglue_peer.py agent       the agent daemon (Python 3 tabular Q-learning on the rlglue package, python/)
-#   rlbridge experiment        the experiment program (C++), printing learning progress
+# The main job: a real mixed-language RL-Glue experiment on loopback, where the Gymnasium world
+# meets the RL-Glue one (README "Gymnasium and RL-Glue"):
+#   rlbridge core                         the RL-Glue core (C++), on a free port
+#   python -m rlglue.gymnasium serve      Gymnasium's CartPole-v1 (Python) served as an RL-Glue environment
+#   rlbridge serve-agent actor-critic     the agent daemon (C++ neural actor-critic)
+#   rlbridge experiment                   the experiment program (C++), printing learning progress
 # Every process is started here and stopped on exit, whatever happens. Usage:
-#   mixed-experiment.sh RLBRIDGE_BINARY [EPISODES]
+#   mixed-experiment.sh RLBRIDGE_BINARY [EPISODES] [PYTHON]
+# PYTHON (default build/venv/bin/python, made by tools/setup/python-venv.sh) must have gymnasium.
 # The per-episode report goes to main-job/YYYYmmdd-HHMMSS/episodes.csv in the binary's build folder.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 rlbridge=$1
-episodes=${2:-150}
+episodes=${2:-300}
+python=${3:-$root/build/venv/bin/python}
 work=$(mktemp -d)
 pids=()
 cleanup() {
@@ -36,13 +39,17 @@ cat <&3 > "$work/core.out" &   # keep draining the core's stdout so it can never
 pids+=($!)
 echo "main job: rlbridge core listening on 127.0.0.1:$port"
 
-"$rlbridge" serve-env grid --port "$port" --env.grid_type cichosz-phd 2> "$work/env.log" &
+# CartPole's velocities have no bounds, so the served task spec carries averages and standard
+# deviations estimated over 2000 random steps (--stats-steps) for the agent's input normalisation.
+PYTHONPATH=$root/python "$python" -m rlglue.gymnasium serve CartPole-v1 --port "$port" --seed 1 \
+  --stats-steps 2000 2> "$work/env.log" &
 pids+=($!)
-python3 "$root/tests/python/rlglue_peer.py" agent --kind tabular-q --port "$port" --seed 1 \
-  --epsilon 0.05 --alpha 0.5 2> "$work/agent.log" &
+# Step sizes from a check of 300 episodes, seeds 1-3 (README "Gymnasium and RL-Glue").
+"$rlbridge" serve-agent actor-critic --port "$port" --seed 1 --a_step_size 0.01 --v_step_size 0.01 \
+  --discount 0.99 2> "$work/agent.log" &
 pids+=($!)
-echo "main job: C++ grid environment and Python Q-learning agent connecting; $episodes episodes of at most 500 steps"
-echo "main job: the optimal return on this map is -19 (20 steps to the goal)"
+echo "main job: Gymnasium CartPole-v1 (Python, rlglue.gymnasium serve) and the C++ neural actor-critic"
+echo "main job: connecting; $episodes episodes of at most 500 steps (the return is the steps balanced, 500 at best)"
 
 # A folder per run under the build folder: a rerun never replaces an earlier run's report.
 out=$(cd "$(dirname "$rlbridge")/.." && pwd)/main-job/$(date +%Y%m%d-%H%M%S)
