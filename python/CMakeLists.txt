@@ -49,3 +49,20 @@ rlbridge_add_python_test(python_codec_numpy ${numpy_python} "python"
 # the core with the installed package (about 10 s).
 rlbridge_add_python_test(python_codec_pip_install ${pip_python} "python"
   MODULES test_pip_install ENV RLBRIDGE_PIP_PYTHON=${pip_python} RLBRIDGE_REQUIRE_PIP=1)
+# The bridge between the RL-Glue and Gymnasium worlds (rlglue.gymnasium, rlglue.course,
+# rlglue.serve), in the project venv (gymnasium, rlglue-andnp; RLBRIDGE_VENV_PYTHON): spaces and
+# task specs, served Gymnasium environments, RLGlueEnv's check_env over `rlbridge serve-env
+# half-cheetah`, course-style classes served and wrapped. Real processes, so "integration"; not
+# "net", since the sanitizer runs need not repeat Python (about 1 min each on an idle machine).
+set(bridge_env RLBRIDGE_REQUIRE_GYMNASIUM=1)
+rlbridge_add_python_test(python_gymnasium_bridge ${RLBRIDGE_VENV_PYTHON} "python;integration"
+  MODULES test_gymnasium_bridge.SpacesTest test_gymnasium_bridge.ServedEnvironmentTest
+          test_gymnasium_bridge.RLGlueEnvTest test_gymnasium_bridge.ServeCommandTest
+  ENV ${bridge_env})
+rlbridge_add_python_test(python_course_bridge ${RLBRIDGE_VENV_PYTHON} "python;integration"
+  MODULES test_course_bridge ENV ${bridge_env})
+# Gymnasium's CartPole-v1 (Python) learned by `rlbridge serve-agent actor-critic` (C++) through
+# `rlbridge core` driven by `rlbridge experiment` (C++): 200 episodes.
+rlbridge_add_python_test(python_gymnasium_cart_pole_learning ${RLBRIDGE_VENV_PYTHON}
+  "python;integration;learning" MODULES test_gymnasium_bridge.CartPoleThroughCoreTest
+  ENV ${bridge_env})

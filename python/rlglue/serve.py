@@ -13,6 +13,7 @@ import argparse
 import ast
 import importlib
 import sys
+import traceback
 
 from rlglue.course import CourseAgent, CourseEnvironment
 from rlglue.network.Network import ConnectionLost, ProtocolError
@@ -82,8 +83,13 @@ def main(argv=None):
             from rlglue.agent import AgentLoader
             AgentLoader.loadAgent(component, args.host, args.port, session=args.session,
                                   connectTimeout=args.connect_timeout, quiet=True)
-    except (ConnectionLost, ProtocolError, ValueError, TypeError) as err:
+    except (ConnectionLost, ProtocolError) as err:
         print(f"rlglue.serve {args.kind} {args.target}: {err}", file=sys.stderr)
+        return 1
+    except Exception as err:  # the served class's own error: its traceback, then who and what
+        traceback.print_exc()
+        print(f"rlglue.serve {args.kind} {args.target}: {type(err).__name__}: {err}; the session "
+              f"ended (the core sends kRLTerm to its other peers)", file=sys.stderr)
         return 1
     return 0
 
