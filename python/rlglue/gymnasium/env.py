@@ -54,6 +54,7 @@ class RLGlueEnv(gymnasium.Env):
         observation_space, action_space, _, _ = spaces_from_task_spec(self.task_spec)
         self.observation_space, self.action_space = observation_space, action_space
         self._observations = codec_for(observation_space, "observation")
+        self._observations.check_values = False  # one space check per step is the action's
         self._actions = codec_for(action_space, "action")
         self.seedable = "seed" in self.peer.env_message(SEED_HELLO).split()[2:]
 

@@ -51,6 +51,9 @@ class SpaceCodec:
     ints = ""      # the "INTS (...)" group text, "" when none
     doubles = ""
     count = 1      # numbers on the wire
+    # False skips the bounds check of received values (counts are always checked): RLGlueEnv's
+    # observations, which are within the space the program itself declared.
+    check_values = True
 
     def __init__(self, space, role):
         self.space = space
@@ -71,6 +74,8 @@ class SpaceCodec:
                          f"{self.space}: {why}")
 
     def _check(self, value, abstract):
+        if not self.check_values:
+            return value
         if not self.space.contains(value):
             self._wrong(abstract, f"{value!r} is outside it")
         return value
