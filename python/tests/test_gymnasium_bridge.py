@@ -213,7 +213,7 @@ class CartPoleThroughCoreTest(unittest.TestCase):
         agent = bridge_support.rlbridge("serve-agent", "actor-critic", "--problem-type",
                                         "double-int", "--port", core.port, "--seed", "1",
                                         "--a_step_size", "0.01", "--v_step_size", "0.01",
-                                        "--discount", "0.99")
+                                        "--discount", "0.99", "--r_scalator", "0.1")
         for proc in (env, agent):
             self.addCleanup(bridge_support.stop, proc)
         status, err, returns = bridge_support.experiment(core.port, 200, long_bound=True)

@@ -12,7 +12,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 rlbridge=$1
-episodes=${2:-300}
+episodes=${2:-200}
 python=${3:-$root/build/venv/bin/python}
 work=$(mktemp -d)
 pids=()
@@ -44,9 +44,11 @@ echo "main job: rlbridge core listening on 127.0.0.1:$port"
 PYTHONPATH=$root/python "$python" -m rlglue.gymnasium serve CartPole-v1 --port "$port" --seed 1 \
   --stats-steps 2000 2> "$work/env.log" &
 pids+=($!)
-# Step sizes from a check of 300 episodes, seeds 1-3 (README "Gymnasium and RL-Glue").
-"$rlbridge" serve-agent actor-critic --port "$port" --seed 1 --a_step_size 0.01 --v_step_size 0.01 \
-  --discount 0.99 2> "$work/agent.log" &
+# Settings from checks of 200 episodes on seeds 1-3 (README "Gymnasium and RL-Glue"): CartPole
+# pays +1 a step, so with discount 0.99 values near 100 make the actor's steps large enough to
+# collapse onto one action (about 9 steps an episode) unless the reward is scaled down.
+"$rlbridge" serve-agent actor-critic --problem-type double-int --port "$port" --seed 1 \
+  --a_step_size 0.01 --v_step_size 0.01 --discount 0.99 --r_scalator 0.1 2> "$work/agent.log" &
 pids+=($!)
 echo "main job: Gymnasium CartPole-v1 (Python, rlglue.gymnasium serve) and the C++ neural actor-critic"
 echo "main job: connecting; $episodes episodes of at most 500 steps (the return is the steps balanced, 500 at best)"
