@@ -13,7 +13,7 @@ import numpy as np
 
 from rlglue.environment.Environment import Environment
 from rlglue.gymnasium.spaces import codec_for, task_spec
-from rlglue.types import Action, Observation, Reward_observation_terminal
+from rlglue.types import Observation, Reward_observation_terminal
 
 CONTROL_PREFIX = "rlbridge/1"  # proxies/control_messages.h: the seed command rlbridge proxies send
 
@@ -151,5 +151,5 @@ def serve(env_id, host=None, port=None, kwargs=None, seed=None, stats_steps=0,
         env.close()
 
 
-__all__ = ["GymnasiumEnvironment", "EnvironmentRaised", "serve", "make", "parse_value", "Action",
-           "np"]
+__all__ = ["GymnasiumEnvironment", "EnvironmentRaised", "serve", "make", "parse_value",
+           "estimate_stats"]

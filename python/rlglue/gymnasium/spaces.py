@@ -18,11 +18,10 @@ refused in actions, ignored in observations.
 
 import math
 
-import gymnasium
 import numpy as np
 from gymnasium import spaces
 
-from rlglue.types import Action, Observation
+from rlglue.types import Observation
 from rlglue.utils.TaskSpecVRLGLUE3 import TaskSpecParser
 
 INT32_MIN, INT32_MAX = -(2 ** 31), 2 ** 31 - 1
@@ -284,5 +283,4 @@ def spaces_from_task_spec(spec):
     return result[0], result[1], reward_range, parser.getDiscountFactor()
 
 
-__all__ = ["UnsupportedSpace", "codec_for", "task_spec", "spaces_from_task_spec", "Action",
-           "Observation", "gymnasium"]
+__all__ = ["UnsupportedSpace", "codec_for", "task_spec", "spaces_from_task_spec"]

@@ -15,7 +15,7 @@ import time
 
 from rlglue.network import Network
 from rlglue.network.Network import ConnectionLost
-from rlglue.types import Action, Observation, Reward_observation_terminal
+from rlglue.types import Reward_observation_terminal
 
 DEFAULT_ACCEPT_TIMEOUT = 60.0  # s, as the C++ proxies' accept_timeout
 DEFAULT_IO_TIMEOUT = 60.0      # s a program may take to answer one request
@@ -194,4 +194,4 @@ class AgentPeer(ProgramPeer):
         return reply
 
 
-__all__ = ["AgentPeer", "EnvironmentPeer", "ConnectionLost", "Action", "Observation"]
+__all__ = ["AgentPeer", "EnvironmentPeer", "ConnectionLost"]
