@@ -3,6 +3,7 @@
 add_library(rlbridge_reporting
   accumulator.cc
   csv_report.cc
+  curve_bins.cc
   number_format.cc
   report_spec.cc
   report_trigger.cc

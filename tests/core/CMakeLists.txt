@@ -16,3 +16,6 @@ rlbridge_add_test(core_run_series_test SOURCES run_series_test.cc LIBS rlbridge_
 rlbridge_add_test(core_config_test SOURCES config_test.cc LIBS rlbridge_config LABELS unit)
 # Sweeps: the product, seeds from the setting, manifests, resuming, the aggregate across settings.
 rlbridge_add_test(core_sweep_test SOURCES sweep_test.cc LIBS rlbridge_sweep rlbridge_agents rlbridge_environments LABELS unit)
+rlbridge_add_test(core_curve_bins_test SOURCES curve_bins_test.cc LIBS rlbridge_reporting LABELS unit)
+target_compile_definitions(core_curve_bins_test PRIVATE
+  CURVE_BINS_EXPECTED_CSV="${CMAKE_CURRENT_SOURCE_DIR}/data/curve_bins_expected.csv")

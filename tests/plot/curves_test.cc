@@ -53,6 +53,41 @@ TEST_F(CurvesTest, AReportGivesItsColumnsAsTheCurveWithoutBand) {
   EXPECT_EQ(curves[0].label, "episodes");
 }
 
+TEST_F(CurvesTest, BinningDrawsEachBinsMeanBeforeSmoothing) {
+  // kReport's returns: -29, -19, -11, -9 at episodes 1..4.
+  PlotRequest request = Request({{Write("episodes.csv", kReport), ""}});
+  request.bin = 3;
+  auto curves = LoadCurves(request);
+  EXPECT_THAT(curves[0].x, ElementsAre(2, 4));
+  EXPECT_THAT(curves[0].y, ElementsAre(-59.0 / 3, -9));
+  request.bin = 1;
+  request.max_points = 2;  // 4 points in bins of 1, 2: pairs merge once
+  curves = LoadCurves(request);
+  EXPECT_THAT(curves[0].x, ElementsAre(1.5, 3.5));
+  EXPECT_THAT(curves[0].y, ElementsAre(-24, -10));
+  request.smoothing_window = 2;
+  EXPECT_THAT(LoadCurves(request)[0].y, ElementsAre(-24, -17));
+}
+
+TEST_F(CurvesTest, AnAggregatesBandIsBinnedWithItsMean) {
+  PlotRequest request = Request({{Write("episodes-aggregate.csv", kAggregate), ""}});
+  const auto whole = LoadCurves(request)[0];
+  request.max_points = 2;
+  const auto binned = LoadCurves(request)[0];
+  ASSERT_TRUE(binned.has_band());
+  ASSERT_EQ(binned.half_width.size(), binned.x.size());
+  EXPECT_DOUBLE_EQ(binned.half_width[0], (whole.half_width[0] + whole.half_width[1]) / 2);
+}
+
+TEST_F(CurvesTest, BinWidthsOutsideTheirRangeAreRefused) {
+  PlotRequest request = Request({{Write("episodes.csv", kReport), ""}});
+  request.bin = 0;
+  EXPECT_THAT(ErrorOf(request), HasSubstr("bin 0: must be from 1"));
+  request.bin = 1;
+  request.max_points = 1;
+  EXPECT_THAT(ErrorOf(request), HasSubstr("max points 1: must be 0 (no limit) or from 2"));
+}
+
 TEST_F(CurvesTest, OtherColumnsAreChosenByName) {
   PlotRequest request = Request({{Write("episodes.csv", kReport), ""}});
   request.y = "episode_length";

@@ -1,7 +1,9 @@
 // The rlbridge ui protocol (tools/ui/API.md) without a browser: an in-process UiServer on an
 // ephemeral port with a real ExperimentManager, driven by a Beast client (ui_client.h); and the
 // real `rlbridge ui` binary once, for its listening line.
+#include <array>
 #include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -176,13 +178,62 @@ TEST_F(UiFixture, RunningExperimentStreamsStatsCurveAndFramesToASubscriber) {
   }
   EXPECT_EQ((*stats)["status"], "running");
   EXPECT_GT((*stats)["total_steps"], 0);
-  // The curve so far (its latest ManagerLimits::max_curve_points), one point per episode in order.
-  const json& points = (*first_curve)["points"];
-  ASSERT_FALSE(points.empty());
-  EXPECT_LE(points.size(), ManagerLimits{}.max_curve_points);
-  for (std::size_t i = 1; i < points.size(); ++i) ASSERT_EQ(points[i][0], points[i - 1][0].get<int>() + 1);
-  EXPECT_TRUE(points[0][1].is_number());
+  // The whole curve so far in bins [first, last, mean, min, max], consecutive from episode 1.
+  const json& bins = (*first_curve)["bins"];
+  ASSERT_FALSE(bins.empty());
+  EXPECT_LE(bins.size(), ManagerLimits{}.max_curve_bins);
+  EXPECT_EQ(bins[0][0], 1);
+  for (std::size_t i = 1; i < bins.size(); ++i) ASSERT_EQ(bins[i][0], bins[i - 1][1].get<int>() + 1);
+  EXPECT_TRUE(bins[0][2].is_number());
   EXPECT_TRUE((*frame)["svg"].get<std::string>().starts_with("<svg"));
+}
+
+// The bins of episodes.csv's returns computed here by plain chunking: k episodes per bin.
+std::vector<std::array<double, 5>> ChunkedReport(const std::filesystem::path& csv, std::int64_t k) {
+  std::ifstream file(csv);
+  std::string line;
+  std::getline(file, line);  // episode,episode_length,episode_return
+  std::vector<std::array<double, 5>> bins;
+  std::int64_t count = 0;
+  double sum = 0;
+  while (std::getline(file, line)) {
+    const double episode = std::stod(line.substr(0, line.find(',')));
+    const double value = std::stod(line.substr(line.rfind(',') + 1));
+    if (count % k == 0) bins.push_back({episode, episode, 0, value, value});
+    auto& bin = bins.back();
+    sum = (count % k == 0 ? 0 : sum) + value;
+    ++count;
+    const std::int64_t in_bin = (count - 1) % k + 1;
+    bin = {bin[0], episode, sum / static_cast<double>(in_bin), std::min(bin[3], value), std::max(bin[4], value)};
+  }
+  return bins;
+}
+
+TEST_F(UiFixture, AFastRunsCurveBinsEveryEpisodeAndALateClientGetsAllOfIt) {
+  StartServer();
+  const auto reply = Post(port_, "/api/experiments",
+                          R"({"agent":"q-learning","environment":"grid","seed":5,"parameters":{"experiment.episodes":"20000"}})");
+  ASSERT_EQ(reply.status, 201u) << reply.body;
+  const std::string id = reply.Json()["id"];
+  WebSocket first(port_);
+  // The run ends in about a second; the "experiments" message (greeting or broadcast) says when.
+  ASSERT_TRUE(first.ReadUntil([&](const json& m) {
+    if (m["type"] != "experiments") return false;
+    for (const json& e : m["experiments"])
+      if (e["id"] == id) return e["status"] == "completed";
+    return false;
+  }));
+  WebSocket late(port_);  // connects after the end: the greeting carries the whole curve
+  const auto curve = late.ReadUntil([&](const json& m) { return m["type"] == "curve" && m["id"] == id; });
+  ASSERT_TRUE(curve);
+  const std::int64_t episodes = (*curve)["episodes"], k = (*curve)["episodes_per_bin"];
+  const auto expected = ChunkedReport(out_ / id / "episodes.csv", k);
+  const json& bins = (*curve)["bins"];
+  ASSERT_EQ(bins.size(), expected.size());
+  EXPECT_LE(bins.size(), ManagerLimits{}.max_curve_bins);
+  EXPECT_EQ(bins.back()[1], episodes);
+  for (std::size_t j = 0; j < bins.size(); ++j)
+    for (std::size_t c = 0; c < 5; ++c) ASSERT_NEAR(bins[j][c].get<double>(), expected[j][c], 1e-9) << "bin " << j << " column " << c;
 }
 
 TEST_F(UiFixture, FramesAreRenderedOnlyForSubscribedClients) {
@@ -261,7 +312,7 @@ TEST_F(UiFixture, StopKeepsTheReportWholeAndDownloadable) {
   StartServer();
   const std::string id = StartEndlessGrid();
   WebSocket ws(port_);
-  ASSERT_TRUE(ws.ReadUntil([&](const json& m) { return m["type"] == "curve" && m["points"].size() > 0; }));
+  ASSERT_TRUE(ws.ReadUntil([&](const json& m) { return m["type"] == "curve" && m["bins"].size() > 0; }));
   const auto stopped = Post(port_, "/api/experiments/" + id + "/stop", "");
   ASSERT_EQ(stopped.status, 200u);
   EXPECT_EQ(stopped.Json()["ended"], true);
@@ -294,7 +345,7 @@ TEST_F(UiFixture, PlotIsTheLearningCurveOfTheReportSoFar) {
   StartServer();
   const std::string id = StartEndlessGrid();
   WebSocket ws(port_);
-  ASSERT_TRUE(ws.ReadUntil([&](const json& m) { return m["type"] == "curve" && m["points"].size() > 1; }));
+  ASSERT_TRUE(ws.ReadUntil([&](const json& m) { return m["type"] == "curve" && m["episodes"] > 1; }));
   auto plot = Get(port_, "/api/experiments/" + id + "/plot.svg");
   ASSERT_EQ(plot.status, 200u) << plot.body;
   EXPECT_EQ(plot.headers["content-type"], "image/svg+xml");

@@ -10,6 +10,7 @@
 
 #include "tools/cli/command.h"
 #include "tools/cli/stderr_log.h"
+#include "tools/plot/curves.h"
 #include "tools/plot/plot.h"
 #include "tools/plot/smoothing.h"
 
@@ -21,6 +22,11 @@ constexpr int kExitNotWritten = 1;
 constexpr const char* kPlotFooter = R"(Files: reports of `rlbridge run` (episodes.csv) or the aggregates of `--runs K` (episodes-aggregate.csv),
   up to 8. An aggregate is drawn as its mean(Y) with the 95 % confidence band ci95(Y) around it; --x and --y
   name the report's columns either way (episode, episode_return). Rows without a number are left out.
+
+Binning (--bin K, --max-points N), before smoothing: consecutive points in bins of K, each drawn as its
+  mean (and its mean band); with --max-points, neighbouring bins merge in pairs (K doubles) until there are
+  at most N, so a 1 M-episode run becomes a readable curve and a small file. `rlbridge ui`'s live curve
+  and its Plot link bin the same way (--max-points 512).
 
 Smoothing (--smooth W): each point becomes the mean of the W points of its window that exist (fewer at
   the ends): trailing (points i-W+1..i, the default) or centred (--smooth-align centred); the band is
@@ -67,6 +73,12 @@ void AddPlotCommand(CLI::App& root, int& exit_code) {
   command->add_option("--label", flags->labels, "a curve's legend text, repeatable, in the files' order (default: file name)");
   command->add_option("--x", flags->request.x, "column along the x axis")->capture_default_str();
   command->add_option("--y", flags->request.y, "column along the y axis")->capture_default_str();
+  command->add_option("--bin", flags->request.bin, "points per bin, each drawn as its mean (1 = none)")
+      ->capture_default_str()
+      ->check(CLI::Range(std::int64_t{1}, plot::kMaxBin));
+  command->add_option("--max-points", flags->request.max_points, "at most this many bins, merging pairs (0 = no limit)")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{0}, plot::kMaxPoints));
   command->add_option("--smooth", flags->request.smoothing_window, "moving-average window in points (1 = none)")
       ->capture_default_str()
       ->check(CLI::Range(1, plot::kMaxSmoothingWindow));

@@ -5,6 +5,7 @@
 #include <optional>
 #include <system_error>
 
+#include "core/reporting/curve_bins.h"
 #include "core/runs/aggregate.h"
 #include "tools/plot/smoothing.h"
 
@@ -85,6 +86,28 @@ CsvTable ReadTable(const std::filesystem::path& csv) {
   }
 }
 
+// The curve's points in CurveBins' bins: each bin's mean x, mean y and mean half-width.
+Curve Binned(Curve curve, const PlotRequest& request) {
+  const std::size_t points = curve.x.size();
+  const auto width = static_cast<std::size_t>(request.bin);
+  const std::size_t fixed_bins = (points + width - 1) / width;
+  const std::size_t max_bins = request.max_points > 0 ? std::min(request.max_points, fixed_bins) : fixed_bins;
+  CurveBins bins(max_bins, request.bin);
+  CurveBins half_widths(max_bins, request.bin);  // the same bins over the band, when there is one
+  for (std::size_t i = 0; i < points; ++i) {
+    bins.Add(curve.x[i], curve.y[i]);
+    if (curve.has_band()) half_widths.Add(curve.x[i], curve.half_width[i]);
+  }
+  Curve binned;
+  for (const CurveBin& bin : bins.bins()) {
+    binned.x.push_back(bin.mean_x());
+    binned.y.push_back(bin.mean_y());
+  }
+  for (const CurveBin& bin : half_widths.bins())
+    if (curve.has_band()) binned.half_width.push_back(bin.mean_y());
+  return binned;
+}
+
 Curve ReadCurve(const std::filesystem::path& csv, const PlotRequest& request) {
   const CsvTable table = ReadTable(csv);
   const ColumnChoice columns = ChooseColumns(table, request, csv);
@@ -103,6 +126,7 @@ Curve ReadCurve(const std::filesystem::path& csv, const PlotRequest& request) {
   if (curve.x.empty())
     throw PlotError(csv.string() + ": no row has a number in both '" + table.columns[columns.x] + "' and '" +
                     table.columns[columns.y] + "'");
+  if (request.bin > 1 || request.max_points > 0) curve = Binned(std::move(curve), request);
   curve.y = MovingAverage(curve.y, request.smoothing_window, request.smoothing_alignment);
   if (curve.has_band())
     curve.half_width = MovingAverage(curve.half_width, request.smoothing_window, request.smoothing_alignment);
@@ -133,6 +157,12 @@ std::vector<Curve> LoadCurves(const PlotRequest& request) {
   if (request.smoothing_window < 1 || request.smoothing_window > kMaxSmoothingWindow)
     throw PlotError("smoothing window " + std::to_string(request.smoothing_window) + ": must be from 1 (none) to " +
                     std::to_string(kMaxSmoothingWindow));
+  if (request.bin < 1 || request.bin > kMaxBin)
+    throw PlotError("bin " + std::to_string(request.bin) + ": must be from 1 (none) to " + std::to_string(kMaxBin) +
+                    " points");
+  if (request.max_points == 1 || request.max_points > kMaxPoints)
+    throw PlotError("max points " + std::to_string(request.max_points) + ": must be 0 (no limit) or from 2 to " +
+                    std::to_string(kMaxPoints));
   const std::vector<std::string> default_labels = DefaultLabels(request.series);
   std::vector<Curve> curves;
   for (std::size_t i = 0; i < request.series.size(); ++i) {

@@ -13,6 +13,8 @@ namespace rlbridge::plot {
 
 // Bounds on what is read from outside: beyond these a plot is unreadable anyway.
 inline constexpr std::size_t kMaxSeries = 8;                          // one colour each (gnuplot_script.cc)
+inline constexpr std::int64_t kMaxBin = 1'000'000'000;                // points per bin (--bin)
+inline constexpr std::size_t kMaxPoints = 1'000'000;                    // --max-points
 inline constexpr std::uintmax_t kMaxCsvBytes = std::uintmax_t{64} << 20;  // ~4 M rows of a 3-column report
 
 struct Curve {

@@ -7,6 +7,8 @@
 //         .smoothing_window = 10, .output = "curve.svg"});
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -26,6 +28,12 @@ struct PlotRequest {
   std::vector<PlotSeries> series;
   std::string x = "episode";
   std::string y = "episode_return";  // on an aggregate: its mean(y), with ci95(y) as the band
+  // Binning, before smoothing: consecutive points in bins of `bin` each, a bin drawn as its mean x
+  // and mean y (and mean band half-width); with max_points > 0, neighbouring bins merge in pairs
+  // while there would be more than max_points (core/reporting/curve_bins.h, as `rlbridge ui`'s live
+  // curve and Plot link do). bin 1 and max_points 0: every point as it is.
+  std::int64_t bin = 1;
+  std::size_t max_points = 0;
   int smoothing_window = 1;          // points per moving average; 1 = the data as it is
   SmoothingAlignment smoothing_alignment = SmoothingAlignment::kTrailing;
   // The format follows the extension: .svg, .png, .pdf, or .tex (gnuplot's cairolatex: the .tex

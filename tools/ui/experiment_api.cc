@@ -77,10 +77,19 @@ json ViewJson(const ExperimentView& view) {
   return value;
 }
 
-json CurveMessage(const std::string& id, const std::vector<std::pair<std::int64_t, double>>& points) {
-  json list = json::array();
-  for (const auto& [episode, episode_return] : points) list.push_back({episode, episode_return});
-  return {{"type", "curve"}, {"id", id}, {"points", std::move(list)}};
+// The whole binned curve: a message replaces the one before (latest wins in a client's queue), so
+// a page that misses some, or connects late, still draws every episode.
+std::string CurveMessage(const std::string& id, const CurveBins& curve) {
+  json bins = json::array();
+  for (const CurveBin& bin : curve.bins())
+    bins.push_back({static_cast<std::int64_t>(bin.first_x), static_cast<std::int64_t>(bin.last_x), bin.mean_y(), bin.min_y,
+                    bin.max_y});
+  return json{{"type", "curve"},
+              {"id", id},
+              {"episodes", curve.points()},
+              {"episodes_per_bin", curve.points_per_bin()},
+              {"bins", std::move(bins)}}
+      .dump();
 }
 
 std::string ReadWhole(const std::filesystem::path& path, bool whole_rows = true) {
@@ -98,8 +107,8 @@ std::string ReadWhole(const std::filesystem::path& path, bool whole_rows = true)
   return text;
 }
 
-// The learning curve of the report's whole rows so far, drawn by `rlbridge plot`'s Plot. The rows
-// are copied first, so gnuplot never reads a row the loop is still writing.
+// The learning curve of the report's whole rows so far, drawn by `rlbridge plot`'s Plot in the bins
+// the card draws (a million-episode run's SVG stays small). The rows are copied first, so gnuplot never reads a row the loop is still writing.
 HttpAnswer PlotAnswer(const ExperimentManager& manager, const std::string& id) {
   const ExperimentView view = manager.View(id);
   const std::filesystem::path scratch =
@@ -113,6 +122,7 @@ HttpAnswer PlotAnswer(const ExperimentManager& manager, const std::string& id) {
   plot::PlotRequest request;
   request.series = {{rows, view.agent + " on " + view.environment + " (" + id + ")"}};
   request.output = svg;
+  request.max_points = manager.limits().max_curve_bins;  // the card's bins
   try {
     plot::Plot(request);
   } catch (const plot::PlotError& e) {
@@ -268,25 +278,19 @@ void ExperimentApi::Tick(Publisher& out) {
                        {"status", StatusName(view.status)}}
                       .dump(),
                   "stats:" + view.id);
-    std::size_t next = 0;
-    auto points = manager_.CurveSince(view.id, progress.curve_next, next);
-    progress.curve_next = next;
-    if (points.size() > kMaxCurvePointsPerMessage)
-      points.erase(points.begin(), points.end() - static_cast<std::ptrdiff_t>(kMaxCurvePointsPerMessage));
-    if (!points.empty()) out.Broadcast(CurveMessage(view.id, points).dump());
+    if (manager_.CurveEpisodes(view.id) == progress.curve_episodes) continue;
+    const CurveBins curve = manager_.Curve(view.id);
+    progress.curve_episodes = curve.points();
+    out.Broadcast(CurveMessage(view.id, curve), "curve:" + view.id);
   }
 }
 
 std::vector<std::string> ExperimentApi::Greeting() {
   std::vector<std::string> messages{ExperimentsMessage()};
-  // The curves so far, up to what the next tick's broadcast continues from.
-  for (const auto& [id, progress] : progress_) {
-    std::size_t next = 0;
-    const auto points = manager_.CurveSince(id, 0, next);
-    const std::size_t not_yet_broadcast = std::min(points.size(), next - std::min(next, progress.curve_next));
-    const std::vector<std::pair<std::int64_t, double>> sent(
-        points.begin(), points.end() - static_cast<std::ptrdiff_t>(not_yet_broadcast));
-    if (!sent.empty()) messages.push_back(CurveMessage(id, sent).dump());
+  // Each curve whole: a page that reconnects draws every episode so far.
+  for (const ExperimentView& view : manager_.List()) {
+    const CurveBins curve = manager_.Curve(view.id);
+    if (curve.points() > 0) messages.push_back(CurveMessage(view.id, curve));
   }
   return messages;
 }

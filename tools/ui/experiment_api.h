@@ -18,9 +18,6 @@ class ExperimentApi final : public Backend {
  public:
   static constexpr std::chrono::milliseconds kStatsInterval{250};
   static constexpr std::size_t kMaxParameters = 64;
-  // A fast experiment ends tens of thousands of episodes a second; a page cannot show more points
-  // than it has pixels, so a curve message carries at most the latest this many.
-  static constexpr std::size_t kMaxCurvePointsPerMessage = 1000;
 
   // `has_presenter` feeds "presenter" in /api/components.
   explicit ExperimentApi(ExperimentManager& manager, bool (*has_presenter)(std::string_view) = nullptr);
@@ -33,7 +30,7 @@ class ExperimentApi final : public Backend {
 
  private:
   struct Progress {  // what the last tick sent of one experiment
-    std::size_t curve_next = 0;
+    std::int64_t curve_episodes = 0;  // in the last curve message
     std::uint64_t frame_seen = 0;
     std::int64_t total_steps = 0;
     std::chrono::steady_clock::time_point stats_time{};

@@ -45,9 +45,7 @@ struct ExperimentManager::Live {
 
   mutable std::mutex mutex;  // guards the rest
   std::string error;
-  // The latest max_curve_points points as a ring: point n (from 0) is at n % capacity.
-  std::vector<std::pair<std::int64_t, double>> curve;
-  std::size_t curve_points = 0;  // points ever added
+  std::optional<CurveBins> curve;  // made at the start, so adding a point never allocates
   std::string frame;
   std::uint64_t frame_number = 0;
   std::condition_variable ended;  // notified once status leaves kRunning
@@ -83,8 +81,7 @@ class ExperimentManager::LiveObserver final : public ExperimentObserver {
     const auto episode_return = episode_return_->read();
     if (!episode || !episode_return) return;
     std::lock_guard lock(live_.mutex);
-    live_.curve[live_.curve_points % live_.curve.size()] = {static_cast<std::int64_t>(*episode), *episode_return};
-    ++live_.curve_points;
+    live_.curve->Add(*episode, *episode_return);
   }
 
  private:
@@ -111,7 +108,6 @@ ExperimentManager::ExperimentManager(std::filesystem::path out, bool overwrite, 
       limits_(limits),
       renderers_(std::move(renderers)),
       extra_observer_(std::move(extra_observer)) {
-  limits_.max_curve_points = std::max<std::size_t>(limits_.max_curve_points, 1);
 }
 
 ExperimentManager::~ExperimentManager() {
@@ -164,7 +160,7 @@ std::string ExperimentManager::Start(const StartRequest& request) {
     throw ManagerError(ManagerError::Kind::kConflict, e.what());
   }
   if (renderers_) live->renderer = renderers_();
-  live->curve.resize(limits_.max_curve_points);
+  live->curve.emplace(limits_.max_curve_bins);
   live->observer = std::make_unique<LiveObserver>(*live, live->renderer);
   if (extra_observer_) live->extra_observer = extra_observer_(*live->runner);
 
@@ -256,16 +252,16 @@ ExperimentView ExperimentManager::View(const std::string& id) const {
 
 std::filesystem::path ExperimentManager::ReportPath(const std::string& id) const { return Find(id).report_path; }
 
-std::vector<std::pair<std::int64_t, double>> ExperimentManager::CurveSince(const std::string& id, std::size_t from,
-                                                                           std::size_t& next) const {
+CurveBins ExperimentManager::Curve(const std::string& id) const {
   const Live& live = Find(id);
   std::lock_guard lock(live.mutex);
-  const std::size_t capacity = live.curve.size();
-  next = live.curve_points;
-  const std::size_t oldest_kept = next > capacity ? next - capacity : 0;
-  std::vector<std::pair<std::int64_t, double>> points;
-  for (std::size_t n = std::max(from, oldest_kept); n < next; ++n) points.push_back(live.curve[n % capacity]);
-  return points;
+  return *live.curve;
+}
+
+std::int64_t ExperimentManager::CurveEpisodes(const std::string& id) const {
+  const Live& live = Find(id);
+  std::lock_guard lock(live.mutex);
+  return live.curve->points();
 }
 
 std::optional<std::string> ExperimentManager::FrameNewerThan(const std::string& id, std::uint64_t& seen) const {

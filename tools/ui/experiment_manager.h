@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "core/experiment_runner.h"
+#include "core/reporting/curve_bins.h"
 #include "core/types.h"
 
 namespace rlbridge::ui {
@@ -39,7 +40,7 @@ using ExtraObserverMaker = std::function<std::unique_ptr<ExperimentObserver>(con
 struct ManagerLimits {
   std::size_t max_experiments = 16;  // held, running or finished
   std::size_t max_running = 8;
-  std::size_t max_curve_points = 10000;  // per experiment, the latest kept
+  std::size_t max_curve_bins = 512;  // per experiment; neighbours merge beyond (curve_bins.h)
 };
 
 enum class ExperimentStatus { kRunning, kCompleted, kStopped, kFailed };
@@ -104,11 +105,14 @@ class ExperimentManager {
   bool Stop(const std::string& id, std::chrono::milliseconds wait = std::chrono::seconds(2));
   void SetWatched(const std::string& id, bool watched);
 
+  const ManagerLimits& limits() const { return limits_; }
   std::vector<ExperimentView> List() const;
   ExperimentView View(const std::string& id) const;  // ManagerError kNotFound for an unknown id
   std::filesystem::path ReportPath(const std::string& id) const;
-  // The curve points (episode, return) from index `from` on; `next` gets the index after the last.
-  std::vector<std::pair<std::int64_t, double>> CurveSince(const std::string& id, std::size_t from, std::size_t& next) const;
+  // A copy of the binned curve (x = episode, y = episode return), every episode ended so far.
+  CurveBins Curve(const std::string& id) const;
+  // How many episodes the curve holds: a cheap test for "has it changed".
+  std::int64_t CurveEpisodes(const std::string& id) const;
   // The newest frame if it is newer than `seen` (a counter per experiment).
   std::optional<std::string> FrameNewerThan(const std::string& id, std::uint64_t& seen) const;
 

@@ -1,6 +1,5 @@
 // What the page costs the browser per update, measured in the headless Chromium of the tests:
-// a curve message of 1000 points (the server's most) added and drawn, on a curve of 0.5 M episodes
-// already kept as 2000 spans; and a presenter frame (an SVG of the grid, as the server sends it)
+// a curve message of 512 bins (the server's most: the whole binned curve) set and drawn; and a presenter frame (an SVG of the grid, as the server sends it)
 // set as the image and decoded.
 //
 //   node tests/ui/browser/page_bench.mjs --rlbridge build/tools/rlbridge \
@@ -36,13 +35,12 @@ async function main() {
     const result = await page.evaluate(async ([svg, repetitions]) => {
       const { LearningCurve } = await import('/chart.js');
       const chart = new LearningCurve(document.body.appendChild(document.createElement('div')), 'bench');
-      for (let episode = 1; episode <= 500000; episode += 1000)
-        chart.add(Array.from({ length: 1000 }, (_, i) => [episode + i, -Math.sqrt(episode + i)]));
-      let next = 500001;
+      const k = 1024;
+      const bins = Array.from({ length: 512 }, (_, j) => [j * k + 1, (j + 1) * k, -Math.sqrt(j * k), -Math.sqrt(j * k) - 5,
+                                                          -Math.sqrt(j * k) + 5]);
       const curveStart = performance.now();
       for (let r = 0; r < repetitions; r += 1) {
-        chart.add(Array.from({ length: 1000 }, (_, i) => [next + i, -Math.sqrt(next + i)]));
-        next += 1000;
+        chart.set({ bins, episodes_per_bin: k, episodes: 512 * k });
         chart.draw();
       }
       const curveMs = (performance.now() - curveStart) / repetitions;
@@ -53,10 +51,10 @@ async function main() {
         await img.decode();
       }
       const frameMs = (performance.now() - frameStart) / repetitions;
-      return { curveMs, frameMs, spans: chart.spans.length, frameBytes: svg.length };
+      return { curveMs, frameMs, bins: chart.bins.length, frameBytes: svg.length };
     }, [frame, kRepetitions]);
-    console.log(`curve: ${result.curveMs.toFixed(3)} ms per 1000-point message added and drawn ` +
-                `(${result.spans} spans kept); frame: ${result.frameMs.toFixed(3)} ms per ${result.frameBytes}-byte ` +
+    console.log(`curve: ${result.curveMs.toFixed(3)} ms per whole-curve message set and drawn ` +
+                `(${result.bins} bins); frame: ${result.frameMs.toFixed(3)} ms per ${result.frameBytes}-byte ` +
                 `SVG set and decoded (means of ${kRepetitions})`);
     return 0;
   });

@@ -34,7 +34,7 @@ async function main() {
     // the grids' curves are caught while their learning still fills the plot.
     for (const { id, points } of started.reverse()) {
       await page.waitForFunction((selector) => document.querySelector(selector).hasAttribute('src'), `#exp-${id}-frame`);
-      await page.waitForFunction(([selector, enough]) => Number(document.querySelector(selector).dataset.points) >= enough,
+      await page.waitForFunction(([selector, enough]) => Number(document.querySelector(selector).dataset.episodes) >= enough,
                                  [`#exp-${id}-curve svg`, points]);
     }
     await page.$eval('#new-experiment', (form) => { form.scrollTop = 0; });

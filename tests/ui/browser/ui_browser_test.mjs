@@ -75,7 +75,7 @@ async function main() {
     await page.waitForSelector(`#exp-${second}:is([data-status="running"], [data-status="completed"])`);
 
     // Live: the curve gains points and the environment drawing changes.
-    await page.waitForFunction((selector) => Number(document.querySelector(selector).dataset.points) >= 5,
+    await page.waitForFunction((selector) => Number(document.querySelector(selector).dataset.episodes) >= 5,
                                `${at('curve')} svg`);
     await page.waitForFunction((selector) => Number(document.querySelector(selector).dataset.frames) >= 1, at('frame'));
     const firstFrame = await page.getAttribute(at('frame'), 'src');
@@ -86,7 +86,7 @@ async function main() {
     check(frameDrawn, 'the environment frame did not decode as an image');
     await page.waitForFunction((selector) => Number(document.querySelector(selector).textContent.replace(/,/g, '')) > 0,
                                at('rate'));
-    console.log(`curve ${await page.getAttribute(`${at('curve')} svg`, 'data-points')} points, ` +
+    console.log(`curve ${await page.getAttribute(`${at('curve')} svg`, 'data-episodes')} episodes, ` +
                 `steps/s ${await page.textContent(at('rate'))}`);
 
     // A parameter change while it runs is accepted...
@@ -152,20 +152,6 @@ async function main() {
     }, await page.getAttribute(at('plot'), 'href'));
     check(plot.status === 200 && plot.type.startsWith('image/svg+xml') && plot.text.includes('<svg'),
           `the plot link answered ${plot.status} ${plot.type}`);
-
-    // The curve's memory bound (README): episodes 1..10000 are kept as 1251 spans of 8 episodes
-    // (0-7, 8-15, ..., 10000), each the mean of its own episodes, and drawn as at most 150 points.
-    const curve = await page.evaluate(async () => {
-      const { LearningCurve } = await import('/chart.js');
-      const chart = new LearningCurve(document.createElement('div'), 'unit');
-      chart.add(Array.from({ length: 10000 }, (_, i) => [i + 1, 2 * (i + 1)]));
-      const kept = chart.spans.map((span) => [span.x / span.count, span.y / span.count]);
-      const { points } = chart.drawn();
-      return { kept: kept.length, spanEpisodes: chart.spanEpisodes, second: kept[1], drawn: points.length,
-               consistent: [...kept, ...points].every(([x, y]) => y === 2 * x) };
-    });
-    check(curve.kept === 1251 && curve.spanEpisodes === 8 && curve.second[0] === 11.5 && curve.drawn <= 150 &&
-          curve.consistent, `10000 episodes became ${JSON.stringify(curve)}`);
 
     await page.screenshot({ path: path.join(out, 'ui-stopped.png'), fullPage: true });
     check(pageErrors.length === 0, `errors in the page: ${pageErrors.join(' | ')}`);

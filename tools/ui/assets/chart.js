@@ -42,13 +42,10 @@ function label(value) {
   return String(Number(value.toPrecision(4)));
 }
 
-// A long run ends more episodes than a card can show or a tab should hold (and the server sends
-// only the latest of each quarter second's), so the curve keeps one point per span of episodes: the
-// mean of the episodes received in it. When there are more than kMaxSpans, spans double and
-// neighbours merge. Memory and drawing stay bounded, and the whole run stays visible.
-const kMaxSpans = 2000;
-const kDrawnPoints = 150;  // the plot is about 300 px wide
-
+// The server bins every episode (core/reporting/curve_bins.h) and sends the whole binned curve each
+// time: [first episode, last episode, mean, min, max] per bin of k episodes. The card draws those
+// bins as they are, the mean as the line and min..max as a band, so what it shows is the CSV's
+// episodes, none left out, however fast the run.
 export class LearningCurve {
   // `caption` (optional) is told how many episodes a point stands for.
   constructor(container, title, caption) {
@@ -63,31 +60,19 @@ export class LearningCurve {
 
   // Forgets every point: a reconnected server sends the whole curve again.
   clear() {
-    this.spans = [];            // {index, x, y, count}: sums over the episodes of span `index`, in order
-    this.spanEpisodes = 1;      // span `index` holds episodes index * spanEpisodes ... + spanEpisodes - 1
-    this.received = 0;
+    this.bins = [];
+    this.episodesPerBin = 1;
+    this.episodes = 0;
     if (this.svg) this.draw();
   }
 
-  // New [episode, return] pairs, episodes increasing; drawing waits for the next animation frame
-  // so a burst of messages costs one redraw.
-  add(points) {
-    for (const point of points) {
-      if (!Array.isArray(point) || point.length < 2 || !Number.isFinite(point[0]) || !Number.isFinite(point[1]))
-        continue;
-      const index = Math.floor(point[0] / this.spanEpisodes);
-      let last = this.spans[this.spans.length - 1];
-      if (last && index < last.index) continue;  // out of order: not a curve this one can draw
-      if (!last || last.index !== index) {
-        last = { index, x: 0, y: 0, count: 0 };
-        this.spans.push(last);
-      }
-      last.x += point[0];
-      last.y += point[1];
-      last.count += 1;
-      this.received += 1;
-      if (this.spans.length > kMaxSpans) this.widen();
-    }
+  // A "curve" message: it replaces the curve. Drawing waits for the next animation frame, so a
+  // burst of messages costs one redraw.
+  set(message) {
+    if (!Array.isArray(message.bins)) return;
+    this.bins = message.bins.filter((bin) => Array.isArray(bin) && bin.length === 5 && bin.every(Number.isFinite));
+    this.episodesPerBin = Number.isFinite(message.episodes_per_bin) ? message.episodes_per_bin : 1;
+    this.episodes = Number.isFinite(message.episodes) ? message.episodes : 0;
     if (!this.pending) {
       this.pending = true;
       requestAnimationFrame(() => {
@@ -97,54 +82,24 @@ export class LearningCurve {
     }
   }
 
-  widen() {
-    this.spanEpisodes *= 2;
-    const merged = [];
-    for (const span of this.spans) {
-      const index = Math.floor(span.index / 2);
-      const last = merged[merged.length - 1];
-      if (last && last.index === index) {
-        last.x += span.x;
-        last.y += span.y;
-        last.count += span.count;
-      } else {
-        merged.push({ ...span, index });
-      }
-    }
-    this.spans = merged;
-  }
-
-  // [episode, return] to draw, and how many episodes each stands for: at most kDrawnPoints means
-  // of neighbouring spans, about one per two pixels, so a clump of episodes the server sent
-  // together becomes one point on a line rather than a bead on it.
+  // [episode, mean, min, max] per drawn point: a bin's episodes' mean at their middle episode.
   drawn() {
-    const first = this.spans.length ? this.spans[0].index : 0;
-    const last = this.spans.length ? this.spans[this.spans.length - 1].index : 0;
-    const spansPerPoint = Math.max(1, Math.ceil((last - first + 1) / kDrawnPoints));
-    const points = [];
-    let sums = null;
-    for (const span of this.spans) {
-      const column = Math.floor((span.index - first) / spansPerPoint);
-      if (!sums || sums.column !== column) {
-        if (sums) points.push([sums.x / sums.count, sums.y / sums.count]);
-        sums = { column, x: 0, y: 0, count: 0 };
-      }
-      sums.x += span.x;
-      sums.y += span.y;
-      sums.count += span.count;
-    }
-    if (sums) points.push([sums.x / sums.count, sums.y / sums.count]);
-    return { points, episodesPerPoint: spansPerPoint * this.spanEpisodes };
+    return this.bins.map(([first, last, mean, low, high]) => [(first + last) / 2, mean, low, high]);
   }
 
   draw() {
     const svg = this.svg;
     while (svg.firstChild) svg.removeChild(svg.firstChild);
-    const { points, episodesPerPoint } = this.drawn();
-    svg.dataset.points = String(this.received);
+    const points = this.drawn();
+    const perBin = this.episodesPerBin;
+    // What is drawn, for a reader's tools (and the browser test, which checks it against the CSV).
+    svg.dataset.episodes = String(this.episodes);
+    svg.dataset.episodesPerBin = String(perBin);
+    svg.dataset.bins = JSON.stringify(this.bins);
     if (this.caption) {
-      this.caption.textContent = episodesPerPoint > 1
-        ? `return per episode (one point per ${episodesPerPoint} episodes)` : 'return per episode';
+      this.caption.textContent = perBin > 1
+        ? `return per episode: mean of each ${perBin} episodes, band min–max (${this.episodes} episodes)`
+        : `return per episode (${this.episodes} episodes)`;
     }
     const plotLeft = kMargin.left, plotRight = kWidth - kMargin.right;
     const plotTop = kMargin.top, plotBottom = kHeight - kMargin.bottom;
@@ -154,11 +109,11 @@ export class LearningCurve {
     let [xMin, xMax, yMin, yMax] = [0, 10, 0, 1];
     if (points.length) {
       [xMin, xMax, yMin, yMax] = [Infinity, -Infinity, Infinity, -Infinity];
-      for (const [x, y] of points) {
+      for (const [x, , low, high] of points) {
         xMin = Math.min(xMin, x);
         xMax = Math.max(xMax, x);
-        yMin = Math.min(yMin, y);
-        yMax = Math.max(yMax, y);
+        yMin = Math.min(yMin, low);
+        yMax = Math.max(yMax, high);
       }
     }
     // A little room above and below, so a flat curve at its limit does not hide in the axis.
@@ -194,7 +149,12 @@ export class LearningCurve {
                         'text-anchor': 'middle' }, svg).textContent = 'waiting for the first episode';
       return;
     }
-    const path = points.map(([x, y]) => `${sx(x).toFixed(1)},${sy(y).toFixed(1)}`).join(' ');
-    element('polyline', { points: path, class: 'line' }, svg);
+    const xy = (x, y) => `${sx(x).toFixed(1)},${sy(y).toFixed(1)}`;
+    if (perBin > 1) {
+      const band = points.map(([x, , , high]) => xy(x, high))
+        .concat(points.slice().reverse().map(([x, , low]) => xy(x, low)));
+      element('polygon', { points: band.join(' '), class: 'band' }, svg);
+    }
+    element('polyline', { points: points.map(([x, y]) => xy(x, y)).join(' '), class: 'line' }, svg);
   }
 }

@@ -204,7 +204,7 @@ export class ExperimentCard {
   }
 
   onCurve(message) {
-    if (Array.isArray(message.points)) this.curve.add(message.points);
+    this.curve.set(message);
   }
 
   onFrame(message) {
