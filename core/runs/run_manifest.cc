@@ -30,11 +30,18 @@ void WriteManifest(const std::filesystem::path& folder, const RunManifest& m) {
                          {"error", m.error},
                          {"log", m.log},
                          {"rerun", m.rerun}};
+  json document_with_changes = document;
+  if (!m.changes.empty()) {
+    json changes = json::array();
+    for (const RunChange& c : m.changes)
+      changes.push_back({{"step", c.step}, {"episode", c.episode}, {"path", c.path}, {"value", c.value}, {"time", c.time}});
+    document_with_changes["changes"] = std::move(changes);
+  }
   const std::filesystem::path final_path = folder / kManifestFile;
   const std::filesystem::path temporary = folder / (std::string(kManifestFile) + ".tmp");
   {
     std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
-    file << document.dump(2) << "\n";
+    file << document_with_changes.dump(2) << "\n";
     file.flush();
     if (!file) throw std::runtime_error(temporary.string() + ": cannot write the run's manifest");
   }
@@ -42,6 +49,15 @@ void WriteManifest(const std::filesystem::path& folder, const RunManifest& m) {
   std::filesystem::rename(temporary, final_path, error);  // atomic on POSIX: old or new, never half
   if (error)
     throw std::runtime_error(final_path.string() + ": cannot rename the manifest into place: " + error.message());
+}
+
+std::string ShellWord(const std::string& word) {
+  if (!word.empty() && word.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-=/,:+") ==
+                           std::string::npos)
+    return word;
+  std::string quoted = "'";
+  for (char c : word) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
 }
 
 std::optional<RunManifest> ReadManifest(const std::filesystem::path& folder) {
@@ -70,6 +86,10 @@ std::optional<RunManifest> ReadManifest(const std::filesystem::path& folder) {
     m.error = d.value("error", "");
     m.log = d.value("log", "");
     m.rerun = d.value("rerun", "");
+    if (d.contains("changes"))
+      for (const auto& c : d.at("changes"))
+        m.changes.push_back({c.at("step").get<std::int64_t>(), c.at("episode").get<std::int64_t>(),
+                             c.at("path").get<std::string>(), c.at("value").get<std::string>(), c.value("time", "")});
     return m;
   } catch (const json::exception& e) {
     throw std::runtime_error(path.string() + ": not a run manifest (" + e.what() + "); delete it to redo the run");

@@ -9,12 +9,24 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/runs/sweep_plan.h"
 
 namespace rlbridge {
 
 inline constexpr const char* kManifestFile = "manifest.json";
+
+// A change made while the run ran (`rlbridge ui`): a parameter, or the presentation toggle
+// (experiment.presentation_steps), requested after `step` steps in episode `episode`; it applies
+// between that step and the next.
+struct RunChange {
+  std::int64_t step = 0;
+  std::int64_t episode = 0;
+  std::string path;
+  std::string value;
+  std::string time;  // UTC, as start
+};
 
 struct RunManifest {
   std::string status;   // "complete", "failed" or "stopped"
@@ -33,7 +45,11 @@ struct RunManifest {
   std::string error;  // empty when complete
   std::string log;    // the run's log file, relative to the run's folder
   std::string rerun;  // the `rlbridge run` command that repeats the run alone
+  std::vector<RunChange> changes;  // written as "changes" only when there are any (a sweep has none)
 };
+
+// A word for a POSIX shell: as it is when it needs no quoting, else in single quotes.
+std::string ShellWord(const std::string& word);
 
 // Temp file + rename in `folder`; throws std::runtime_error naming the file when it cannot write.
 void WriteManifest(const std::filesystem::path& folder, const RunManifest& manifest);

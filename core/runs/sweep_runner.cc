@@ -30,15 +30,6 @@ SweepParameters PairsFrom(const json& pairs) {
   return parameters;
 }
 
-std::string Quoted(const std::string& word) {
-  if (word.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-=/,:+") ==
-      std::string::npos)
-    return word;
-  std::string quoted = "'";
-  for (char c : word) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return quoted + "'";
-}
-
 std::vector<ReportSpec> ReportsInto(const RunSettings& base, const std::filesystem::path& folder) {
   std::vector<ReportSpec> specs;
   if (base.reports.empty()) specs.push_back(DefaultReportSpec());
@@ -69,7 +60,7 @@ RunManifest RunOne(const SweepFile& sweep, const SweepRun& run, const std::files
   manifest.start = UtcTimestamp();
   manifest.log = kRunLogFile;
   manifest.rerun = "rlbridge";
-  for (const std::string& word : RunCommandLine(sweep.base, run, "OUT")) manifest.rerun += " " + Quoted(word);
+  for (const std::string& word : RunCommandLine(sweep.base, run, "OUT")) manifest.rerun += " " + ShellWord(word);
   try {
     RunSeries series({.agent = sweep.base.agent,
                       .environment = sweep.base.environment,

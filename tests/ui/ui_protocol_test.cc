@@ -6,6 +6,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <sstream>
 #include <string>
@@ -16,6 +17,7 @@
 
 #include "core/experiment_runner.h"
 #include "core/registry.h"
+#include "core/runs/run_manifest.h"
 #include "tests/net/support/child_process.h"
 #include "tests/ui/ui_client.h"
 #include "tools/ui/access_token.h"
@@ -234,6 +236,80 @@ TEST_F(UiFixture, AFastRunsCurveBinsEveryEpisodeAndALateClientGetsAllOfIt) {
   EXPECT_EQ(bins.back()[1], episodes);
   for (std::size_t j = 0; j < bins.size(); ++j)
     for (std::size_t c = 0; c < 5; ++c) ASSERT_NEAR(bins[j][c].get<double>(), expected[j][c], 1e-9) << "bin " << j << " column " << c;
+}
+
+std::string ReadFile(const std::filesystem::path& path) {
+  std::ifstream file(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
+}
+
+TEST_F(UiFixture, TheRunRecordNamesTheRandomSeedAndItsRerunRepeatsTheReportByteForByte) {
+  StartServer();
+  WebSocket ws(port_);
+  const auto reply = Post(port_, "/api/experiments",
+                          R"({"agent":"q-learning","environment":"grid",)"
+                          R"("parameters":{"experiment.episodes":"300","agent.alpha":"0.2"}})");
+  ASSERT_EQ(reply.status, 201u) << reply.body;
+  const std::string id = reply.Json()["id"];
+  ASSERT_TRUE(ws.ReadUntil([&](const json& m) {
+    if (m["type"] != "experiments") return false;
+    for (const json& e : m["experiments"])
+      if (e["id"] == id) return e["status"] == "completed";
+    return false;
+  }));
+  json listed;
+  for (const json& e : Get(port_, "/api/experiments").Json())
+    if (e["id"] == id) listed = e;
+  const auto manifest = ReadManifest(out_ / id);
+  ASSERT_TRUE(manifest);
+  EXPECT_EQ(manifest->status, "complete");
+  EXPECT_EQ(manifest->agent, "q-learning");
+  EXPECT_EQ(manifest->environment, "grid");
+  EXPECT_EQ(manifest->parameters, (SweepParameters{{"experiment.episodes", "300"}, {"agent.alpha", "0.2"}}));
+  EXPECT_EQ(listed["seed"], std::to_string(manifest->seed));
+  EXPECT_LT(manifest->seed, std::uint64_t{1} << 53);
+  EXPECT_FALSE(manifest->start.empty());
+  EXPECT_FALSE(manifest->end.empty());
+  EXPECT_TRUE(manifest->changes.empty());
+  ASSERT_EQ(listed["rerun"], manifest->rerun);
+  ASSERT_TRUE(manifest->rerun.starts_with("rlbridge run ")) << manifest->rerun;
+
+  // The copied command, run by a shell as a user would, with this build's rlbridge.
+  rlbridge::testing::ChildProcess rerun({"/bin/sh", "-c", RLBRIDGE_BINARY + manifest->rerun.substr(8)});
+  const auto status = rerun.WaitForExit(std::chrono::seconds(60));
+  ASSERT_TRUE(status && WIFEXITED(*status) && WEXITSTATUS(*status) == 0) << manifest->rerun;
+  const std::string original = ReadFile(out_ / id / "episodes.csv");
+  EXPECT_GT(std::count(original.begin(), original.end(), '\n'), 300);
+  EXPECT_EQ(ReadFile(out_ / id / "rerun" / "episodes.csv"), original) << manifest->rerun;
+}
+
+TEST_F(UiFixture, TheRunRecordListsEveryChangeAndPresentationToggleWithItsStepAndEpisode) {
+  StartServer();
+  const std::string id = StartEndlessGrid();
+  ASSERT_EQ(Post(port_, "/api/experiments/" + id + "/parameters", R"({"path":"agent.epsilon","value":"0.05"})").status, 200u);
+  ASSERT_EQ(Post(port_, "/api/experiments/" + id + "/present", R"({"on":true})").status, 200u);
+  ASSERT_EQ(Post(port_, "/api/experiments/" + id + "/present", R"({"on":false})").status, 200u);
+  // A refused change is not a change.
+  ASSERT_EQ(Post(port_, "/api/experiments/" + id + "/parameters", R"({"path":"agent.epsilon","value":"7"})").status, 400u);
+  const auto running = ReadManifest(out_ / id);
+  ASSERT_TRUE(running);
+  EXPECT_EQ(running->status, "running");
+  ASSERT_EQ(Post(port_, "/api/experiments/" + id + "/stop", "").Json()["ended"], true);
+  const auto manifest = ReadManifest(out_ / id);
+  ASSERT_TRUE(manifest);
+  EXPECT_EQ(manifest->status, "stopped");
+  EXPECT_EQ(manifest->seed, 3u);
+  ASSERT_EQ(manifest->changes.size(), 3u);
+  EXPECT_EQ(manifest->changes[0].path, "agent.epsilon");
+  EXPECT_EQ(manifest->changes[0].value, "0.05");
+  EXPECT_EQ(manifest->changes[1].path, "experiment.presentation_steps");
+  EXPECT_EQ(manifest->changes[1].value, "1");
+  EXPECT_EQ(manifest->changes[2].value, "0");
+  for (std::size_t i = 1; i < manifest->changes.size(); ++i) {
+    EXPECT_GE(manifest->changes[i].step, manifest->changes[i - 1].step);
+    EXPECT_GE(manifest->changes[i].episode, manifest->changes[i - 1].episode);
+  }
+  EXPECT_FALSE(manifest->changes[0].time.empty());
 }
 
 TEST_F(UiFixture, FramesAreRenderedOnlyForSubscribedClients) {

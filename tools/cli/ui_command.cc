@@ -1,5 +1,7 @@
 // `rlbridge ui`: the experiment window as a web page (issue 10). Flags in, an ExperimentManager
 // behind a UiServer out; the HTTP/WebSocket API is tools/ui/API.md.
+#include <unistd.h>
+
 #include <iostream>
 #include <optional>
 #include <string>
@@ -7,6 +9,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "core/version.h"
+#include "tools/cli/build_commit.h"
 #include "tools/cli/command.h"
 #include "tools/cli/output_folder.h"
 #include "tools/cli/plugins.h"
@@ -37,7 +41,10 @@ int RunUi(const UiFlags& flags) {
   }
   const std::filesystem::path out = flags.output.out.empty() ? DefaultOutputPath("ui") : std::filesystem::path(flags.output.out);
   // Declared before the server so the server (and its references to the manager) goes first.
-  ui::ExperimentManager manager(out, flags.output.overwrite, {}, ui::PresenterFrameRenderers());
+  char host[256] = {};
+  gethostname(host, sizeof host - 1);
+  ui::ExperimentManager manager(out, flags.output.overwrite, {}, ui::PresenterFrameRenderers(), {},
+                                {RLBRIDGE_VERSION, RLBRIDGE_GIT_COMMIT, host});
   ui::ExperimentApi api(manager, ui::HasPresenter);
   std::optional<ui::UiServer> server;
   try {

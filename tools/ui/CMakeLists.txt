@@ -23,6 +23,6 @@ add_library(rlbridge_ui STATIC
 )
 # Programs that link rlbridge_ui also link rlbridge_presenters themselves (an OBJECT library's
 # registrations reach only the targets that link it directly).
-target_link_libraries(rlbridge_ui PUBLIC rlbridge_core rlbridge_reporting rlbridge_plot rlbridge_net nlohmann_json::nlohmann_json
+target_link_libraries(rlbridge_ui PUBLIC rlbridge_core rlbridge_reporting rlbridge_plot rlbridge_sweep rlbridge_net nlohmann_json::nlohmann_json
                                          PkgConfig::Cairo
                                          Boost::system spdlog::spdlog Threads::Threads)

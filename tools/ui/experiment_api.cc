@@ -72,7 +72,9 @@ json ViewJson(const ExperimentView& view) {
                 {"status", StatusName(view.status)},
                 {"episode", view.episode},
                 {"total_steps", view.total_steps},
-                {"presenting", view.presenting}};
+                {"presenting", view.presenting},
+                {"seed", std::to_string(view.seed)},
+                {"rerun", view.rerun}};
   if (!view.error.empty()) value["error"] = view.error;
   return value;
 }
@@ -232,12 +234,18 @@ HttpAnswer ExperimentApi::ExperimentAction(const std::string& id, const std::str
     manager_.Present(id, object["on"].get<bool>());
     return JsonAnswer(json::object());
   }
+  if (action == "close") {
+    ParseObject(request.body, {}, what);
+    manager_.Close(id);
+    progress_.erase(id);
+    return JsonAnswer(json::object());
+  }
   if (action == "stop") {
     ParseObject(request.body, {}, what);
     const bool ended = manager_.Stop(id);
     return JsonAnswer(json{{"ended", ended}});
   }
-  throw ApiError(404, "no API path " + request.path + " (actions: parameters, present, stop, report.csv, plot.svg)");
+  throw ApiError(404, "no API path " + request.path + " (actions: parameters, present, stop, close, report.csv, plot.svg)");
 }
 
 std::string ExperimentApi::ExperimentsMessage() const {

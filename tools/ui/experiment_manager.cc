@@ -1,6 +1,7 @@
 #include "tools/ui/experiment_manager.h"
 
 #include <algorithm>
+#include <random>
 #include <stop_token>
 #include <thread>
 
@@ -12,6 +13,46 @@
 #include "core/reporting/report_spec.h"
 
 namespace rlbridge::ui {
+namespace {
+
+// A seed a user can type back: below 2^53, so the page's numbers hold it exactly.
+std::uint64_t RandomSeed() {
+  std::random_device device;
+  const std::uint64_t bits = (std::uint64_t{device()} << 32) ^ device();
+  return bits & ((std::uint64_t{1} << 53) - 1);
+}
+
+// The manifest's words for how a run ended, as `rlbridge sweep` writes them.
+void RecordEnd(RunManifest& manifest, ExperimentStatus status, const std::string& error) {
+  manifest.status = status == ExperimentStatus::kCompleted ? "complete" : status == ExperimentStatus::kStopped ? "stopped" : "failed";
+  manifest.exit_status = status == ExperimentStatus::kCompleted ? 0 : status == ExperimentStatus::kStopped ? 130 : 1;
+  manifest.error = error;
+  manifest.end = UtcTimestamp();
+}
+
+// Best effort once the run is under way: a record that cannot be written is logged, the run goes on.
+void WriteRecord(const std::filesystem::path& folder, const RunManifest& manifest, const std::string& id) {
+  try {
+    WriteManifest(folder, manifest);
+  } catch (const std::exception& e) {
+    spdlog::warn("rlbridge ui: {}: {}", id, e.what());
+  }
+}
+
+// One past the highest N among out's eN folders (1 when there are none or out does not exist).
+int FirstFreeId(const std::filesystem::path& out) {
+  int highest = 0;
+  std::error_code error;
+  for (std::filesystem::directory_iterator entry(out, error), end; !error && entry != end; entry.increment(error)) {
+    const std::string name = entry->path().filename().string();
+    if (name.size() < 2 || name.size() > 10 || name[0] != 'e' || name.find_first_not_of("0123456789", 1) != std::string::npos)
+      continue;
+    highest = std::max(highest, std::stoi(name.substr(1)));
+  }
+  return highest + 1;
+}
+
+}  // namespace
 
 std::string_view StatusName(ExperimentStatus status) {
   switch (status) {
@@ -29,6 +70,8 @@ struct ExperimentManager::Live {
   std::string environment;
   std::string problem_type;
   std::filesystem::path report_path;
+  std::filesystem::path folder;
+  std::uint64_t seed = 0;
   std::unique_ptr<ExperimentRunner> runner;
   std::unique_ptr<CsvReport> report;
   FrameRenderer renderer;
@@ -45,6 +88,7 @@ struct ExperimentManager::Live {
 
   mutable std::mutex mutex;  // guards the rest
   std::string error;
+  RunManifest manifest;  // the run record, written again on each change and at the end
   std::optional<CurveBins> curve;  // made at the start, so adding a point never allocates
   std::string frame;
   std::uint64_t frame_number = 0;
@@ -102,13 +146,14 @@ class ExperimentManager::LiveObserver final : public ExperimentObserver {
 };
 
 ExperimentManager::ExperimentManager(std::filesystem::path out, bool overwrite, ManagerLimits limits,
-                                     FrameRendererFactory renderers, ExtraObserverMaker extra_observer)
+                                     FrameRendererFactory renderers, ExtraObserverMaker extra_observer,
+                                     SweepIdentity identity)
     : out_(std::move(out)),
       overwrite_(overwrite),
       limits_(limits),
       renderers_(std::move(renderers)),
-      extra_observer_(std::move(extra_observer)) {
-}
+      extra_observer_(std::move(extra_observer)),
+      identity_(std::move(identity)) {}
 
 ExperimentManager::~ExperimentManager() {
   std::lock_guard lock(mutex_);
@@ -124,17 +169,19 @@ std::string ExperimentManager::Start(const StartRequest& request) {
   if (experiments_.size() >= limits_.max_experiments)
     throw ManagerError(ManagerError::Kind::kConflict,
                        "already " + std::to_string(experiments_.size()) + " experiments (limit " +
-                           std::to_string(limits_.max_experiments) + "); restart rlbridge ui for more");
+                           std::to_string(limits_.max_experiments) + "); close a finished one for more");
   if (running >= limits_.max_running)
     throw ManagerError(ManagerError::Kind::kConflict, std::to_string(running) + " experiments running (limit " +
                                                            std::to_string(limits_.max_running) +
                                                            "); stop one or wait for one to finish");
 
+  if (next_id_ == 0) next_id_ = FirstFreeId(out_);
   auto live = std::make_unique<Live>();
   live->id = "e" + std::to_string(next_id_);
+  live->seed = request.seed.value_or(RandomSeed());
   try {
     live->runner = MakeExperiment(request.agent, request.environment,
-                                  {.seed = request.seed, .parameters = request.parameters, .problem_type = request.problem_type});
+                                  {.seed = live->seed, .parameters = request.parameters, .problem_type = request.problem_type});
   } catch (const std::invalid_argument& e) {  // ParameterError too
     throw ManagerError(ManagerError::Kind::kBadRequest, e.what());
   }
@@ -144,6 +191,7 @@ std::string ExperimentManager::Start(const StartRequest& request) {
 
   const ReportSpec spec = DefaultReportSpec();
   const std::filesystem::path folder = out_ / live->id;
+  live->folder = folder;
   live->report_path = folder / spec.file;
   if (!overwrite_ && std::filesystem::exists(live->report_path))
     throw ManagerError(ManagerError::Kind::kConflict, live->report_path.string() +
@@ -156,6 +204,27 @@ std::string ExperimentManager::Start(const StartRequest& request) {
                               runner.AgentName(), runner.EnvironmentName()};
   try {
     live->report = std::make_unique<CsvReport>(spec, sources, live->report_path);
+  } catch (const std::exception& e) {
+    throw ManagerError(ManagerError::Kind::kConflict, e.what());
+  }
+  RunManifest& manifest = live->manifest;
+  manifest.status = "running";
+  manifest.exit_status = 0;
+  manifest.agent = live->agent;
+  manifest.environment = live->environment;
+  manifest.parameters = request.parameters;
+  manifest.seed = live->seed;
+  manifest.version = identity_.version;
+  manifest.commit = identity_.commit;
+  manifest.host = identity_.host;
+  manifest.start = UtcTimestamp();
+  // The same agent, environment, parameters and seed: `rlbridge run` writes the same report.
+  manifest.rerun = "rlbridge run --agent " + ShellWord(live->agent) + " --env " + ShellWord(live->environment);
+  if (request.problem_type) manifest.rerun += " --problem-type " + ShellWord(live->problem_type);
+  for (const auto& [path, value] : request.parameters) manifest.rerun += " --param " + ShellWord(path + "=" + value);
+  manifest.rerun += " --seed " + std::to_string(live->seed) + " --out " + ShellWord((folder / "rerun").string());
+  try {
+    WriteManifest(folder, manifest);
   } catch (const std::exception& e) {
     throw ManagerError(ManagerError::Kind::kConflict, e.what());
   }
@@ -176,11 +245,14 @@ std::string ExperimentManager::Start(const StartRequest& request) {
       result.error = e.what();
     }
     {
+      const ExperimentStatus status = result.outcome == RunResult::Outcome::kCompleted ? ExperimentStatus::kCompleted
+                                      : result.outcome == RunResult::Outcome::kStopped ? ExperimentStatus::kStopped
+                                                                                       : ExperimentStatus::kFailed;
       std::lock_guard lock(started.mutex);
       started.error = result.error;
-      started.status.store(result.outcome == RunResult::Outcome::kCompleted ? ExperimentStatus::kCompleted
-                           : result.outcome == RunResult::Outcome::kStopped ? ExperimentStatus::kStopped
-                                                                            : ExperimentStatus::kFailed);
+      RecordEnd(started.manifest, status, result.error);
+      WriteRecord(started.folder, started.manifest, started.id);
+      started.status.store(status);
     }
     started.ended.notify_all();
     if (result.outcome == RunResult::Outcome::kFailed) spdlog::warn("rlbridge ui: {} failed: {}", started.id, result.error);
@@ -207,6 +279,10 @@ void ExperimentManager::ChangeParameter(const std::string& id, const std::string
   } catch (const std::invalid_argument& e) {
     throw ManagerError(ManagerError::Kind::kBadRequest, e.what());
   }
+  std::lock_guard lock(live.mutex);
+  live.manifest.changes.push_back({live.total_steps.load(std::memory_order_relaxed), live.episode.load(std::memory_order_relaxed),
+                                   path, value, UtcTimestamp()});
+  WriteRecord(live.folder, live.manifest, live.id);
 }
 
 void ExperimentManager::Present(const std::string& id, bool on) {
@@ -219,6 +295,20 @@ bool ExperimentManager::Stop(const std::string& id, std::chrono::milliseconds wa
   live.stop.request_stop();
   std::unique_lock lock(live.mutex);
   return live.ended.wait_for(lock, wait, [&] { return live.status.load() != ExperimentStatus::kRunning; });
+}
+
+void ExperimentManager::Close(const std::string& id) {
+  std::unique_ptr<Live> closed;
+  {
+    std::lock_guard lock(mutex_);
+    const auto found = std::find_if(experiments_.begin(), experiments_.end(), [&](const auto& live) { return live->id == id; });
+    if (found == experiments_.end()) throw ManagerError(ManagerError::Kind::kNotFound, "no experiment '" + id + "'");
+    if ((*found)->status.load() == ExperimentStatus::kRunning)
+      throw ManagerError(ManagerError::Kind::kConflict, "experiment " + id + " is running; stop it before closing it");
+    closed = std::move(*found);
+    experiments_.erase(found);
+  }
+  // Its thread has ended (the status left kRunning as its last act); joined here, outside the lock.
 }
 
 void ExperimentManager::SetWatched(const std::string& id, bool watched) { Find(id).watched.store(watched); }
@@ -244,9 +334,11 @@ ExperimentView ExperimentManager::View(const std::string& id) const {
                       {},
                       live.episode.load(std::memory_order_relaxed),
                       live.total_steps.load(std::memory_order_relaxed),
-                      live.presenting.load()};
+                      live.presenting.load(),
+                      live.seed};
   std::lock_guard lock(live.mutex);
   view.error = live.error;
+  view.rerun = live.manifest.rerun;
   return view;
 }
 

@@ -24,6 +24,8 @@
 
 #include "core/experiment_runner.h"
 #include "core/reporting/curve_bins.h"
+#include "core/runs/run_manifest.h"
+#include "core/runs/sweep_runner.h"
 #include "core/types.h"
 
 namespace rlbridge::ui {
@@ -50,7 +52,7 @@ struct StartRequest {
   std::string agent;
   std::string environment;
   std::optional<ProblemType> problem_type;
-  std::uint64_t seed = 0;
+  std::optional<std::uint64_t> seed;  // none: a random one in [0, 2^53), recorded (a page's number holds it)
   std::vector<std::pair<std::string, std::string>> parameters;  // ("agent.alpha", "0.1"), in order
 };
 
@@ -76,6 +78,8 @@ struct ExperimentView {
   std::int64_t episode = 0;
   std::int64_t total_steps = 0;
   bool presenting = false;
+  std::uint64_t seed = 0;  // the one used
+  std::string rerun;       // the `rlbridge run` command that repeats the run as started
 };
 
 class ExperimentManager {
@@ -83,16 +87,21 @@ class ExperimentManager {
   static constexpr std::int64_t kStepsPerClockCheck = 64;
   static constexpr std::chrono::milliseconds kFrameInterval{100};
 
-  // `out` is made on the first Start; experiment ID writes into out/ID/. An existing report file
-  // there is refused unless `overwrite`.
+  // `out` is made on the first Start; experiment ID writes into out/ID/: the report and its run
+  // record, manifest.json in `rlbridge sweep`'s format (run_manifest.h; `identity` names this
+  // program there) with every change made while it ran. An existing report file there is refused
+  // unless `overwrite`.
   ExperimentManager(std::filesystem::path out, bool overwrite, ManagerLimits limits = {},
-                    FrameRendererFactory renderers = {}, ExtraObserverMaker extra_observer = {});
+                    FrameRendererFactory renderers = {}, ExtraObserverMaker extra_observer = {},
+                    SweepIdentity identity = {});
   ~ExperimentManager();  // stops every experiment and waits for its thread
   ExperimentManager(const ExperimentManager&) = delete;
   ExperimentManager& operator=(const ExperimentManager&) = delete;
 
   // Builds the experiment and its report (the core's messages on bad names or parameters, as
-  // ManagerError kBadRequest), then runs it on a new thread. Returns its id ("e1", "e2", ...).
+  // ManagerError kBadRequest), then runs it on a new thread. Returns its id ("e1", "e2", ...): one
+  // after the highest eN folder in `out` at the first start, so a server restarted on the same
+  // folder never reuses an earlier server's id.
   std::string Start(const StartRequest& request);
   // RequestParameterChange: validated now (ParameterError's message as kBadRequest), applied
   // between two steps.
@@ -104,6 +113,9 @@ class ExperimentManager {
   // little longer, and the server is not held up by it.
   bool Stop(const std::string& id, std::chrono::milliseconds wait = std::chrono::seconds(2));
   void SetWatched(const std::string& id, bool watched);
+  // Takes a finished experiment off the list (its folder stays), making room for another;
+  // ManagerError kConflict while it runs.
+  void Close(const std::string& id);
 
   const ManagerLimits& limits() const { return limits_; }
   std::vector<ExperimentView> List() const;
@@ -126,9 +138,10 @@ class ExperimentManager {
   ManagerLimits limits_;
   FrameRendererFactory renderers_;
   ExtraObserverMaker extra_observer_;
+  SweepIdentity identity_;
   mutable std::mutex mutex_;  // guards experiments_ (the list, not each experiment's state)
   std::vector<std::unique_ptr<Live>> experiments_;
-  int next_id_ = 1;
+  int next_id_ = 0;  // 0: not yet read from out_
 };
 
 }  // namespace rlbridge::ui

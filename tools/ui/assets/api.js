@@ -43,6 +43,7 @@ export const api = {
     request('POST', `/api/experiments/${encodeURIComponent(id)}/parameters`, { path, value }),
   present: (id, on) => request('POST', `/api/experiments/${encodeURIComponent(id)}/present`, { on }),
   stop: (id) => request('POST', `/api/experiments/${encodeURIComponent(id)}/stop`),
+  close: (id) => request('POST', `/api/experiments/${encodeURIComponent(id)}/close`),
   reportUrl: (id) => withToken(`/api/experiments/${encodeURIComponent(id)}/report.csv`),
   plotUrl: (id) => withToken(`/api/experiments/${encodeURIComponent(id)}/plot.svg`),
 };

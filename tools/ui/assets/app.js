@@ -134,8 +134,13 @@ async function startExperiment(event) {
     state.started.set(id, environment.problem_type);
     say(`started ${id}: ${agent.name} on ${environment.name}`, 'ok');
     await refreshExperiments();
+    // The new card may be below the fold, where it would get no frames: bring it on screen.
+    const card = state.cards.get(id);
+    if (card) card.root.scrollIntoView({ block: 'nearest' });
   } catch (error) {
     say(error instanceof ServerError ? error.message : `request failed: ${error.message}`, 'error');
+    // Where the user looks: the refusal beside the Start button, not somewhere below the fold.
+    byId('form-message').scrollIntoView({ block: 'nearest' });
   } finally {
     button.disabled = false;
   }
@@ -164,6 +169,13 @@ function changeableParameters(experiment) {
 }
 
 function showExperiments(experiments) {
+  // The list is whole: a card whose experiment is not in it was closed.
+  const listed = new Set(experiments.map((experiment) => experiment.id));
+  for (const [id, card] of state.cards) {
+    if (listed.has(id)) continue;
+    card.remove();
+    state.cards.delete(id);
+  }
   for (const experiment of experiments) {
     const card = state.cards.get(experiment.id);
     if (card) {

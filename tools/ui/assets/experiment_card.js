@@ -50,6 +50,7 @@ export class ExperimentCard {
     this.episodeValue = stat('episode', 'episode');
     this.stepsValue = stat('steps', 'steps');
     this.rateValue = stat('rate', 'steps/s');
+    this.seedValue = stat('seed', 'seed');
     root.appendChild(stats);
 
     const views = make('div', { class: 'views' });
@@ -81,7 +82,14 @@ export class ExperimentCard {
                             download: `${this.id}-report.csv` }, 'CSV');
     const plot = make('a', { href: api.plotUrl(this.id), id: `${prefix}-plot`, target: '_blank',
                              rel: 'noopener' }, 'Plot');
-    controls.append(presentLabel, this.stopButton, csv, plot);
+    // The run as `rlbridge run` repeats it (the manifest's "rerun"): on the clipboard, and visible in
+    // the card's message where the clipboard is refused.
+    this.copyButton = make('button', { type: 'button', id: `${prefix}-copy-run` }, 'Copy as rlbridge run');
+    this.copyButton.addEventListener('click', () => this.copyRerun());
+    // A finished card can go (its files stay on disk), leaving room for more experiments.
+    this.closeButton = make('button', { type: 'button', id: `${prefix}-close`, disabled: '' }, 'Close');
+    this.closeButton.addEventListener('click', () => this.act(() => api.close(this.id), 'closed'));
+    controls.append(presentLabel, this.stopButton, csv, plot, this.copyButton, this.closeButton);
     root.appendChild(controls);
 
     this.message = make('p', { class: 'message', id: `${prefix}-message`, role: 'status' });
@@ -96,6 +104,13 @@ export class ExperimentCard {
       this.refreshSubscription();
     });
     this.visibility.observe(root);
+  }
+
+  // The card leaves the page (its experiment was closed).
+  remove() {
+    this.visibility.disconnect();
+    if (this.subscribed) this.channel.unsubscribe(this.id);
+    this.root.remove();
   }
 
   refreshSubscription() {
@@ -171,7 +186,23 @@ export class ExperimentCard {
     else if (ended === false) this.say('stop requested: the run ends after its current step', 'ok');
   }
 
+  async copyRerun() {
+    if (!this.rerun) return;
+    try {
+      await navigator.clipboard.writeText(this.rerun);
+      this.say(`copied: ${this.rerun}`, 'ok');
+    } catch {
+      this.say(this.rerun, 'ok');
+    }
+  }
+
   update(experiment) {
+    if (typeof experiment.seed === 'string') this.seedValue.textContent = experiment.seed;
+    if (typeof experiment.rerun === 'string') {
+      this.rerun = experiment.rerun;
+      this.copyButton.title = experiment.rerun;
+      this.copyButton.dataset.command = experiment.rerun;
+    }
     if (typeof experiment.presenting === 'boolean') this.showPresenting(experiment.presenting);
     if (Number.isFinite(experiment.episode)) this.episodeValue.textContent = String(experiment.episode);
     if (Number.isFinite(experiment.total_steps))
@@ -188,6 +219,7 @@ export class ExperimentCard {
     this.root.dataset.status = status;
     if (status !== 'running') {
       this.stopButton.disabled = true;
+      this.closeButton.disabled = false;
       this.presentToggle.disabled = true;
       for (const control of this.root.querySelectorAll('form.change select, form.change input, form.change button'))
         control.disabled = true;
