@@ -576,6 +576,64 @@ TEST_F(UiFixture, ExperimentLimitIsEnforcedWithAClearError) {
   EXPECT_NE(second.Json()["error"].get<std::string>().find("limit 1"), std::string::npos);
 }
 
+TEST_F(UiFixture, AFinishedExperimentCanBeClosedItsFilesStayAndItsSlotIsFreeAgain) {
+  ManagerLimits limits;
+  limits.max_experiments = 1;
+  StartServer({}, limits);
+  const std::string id = StartEndlessGrid();
+  const auto running = Post(port_, "/api/experiments/" + id + "/close", "");
+  EXPECT_EQ(running.status, 409u);
+  EXPECT_NE(running.Json()["error"].get<std::string>().find("stop it before closing"), std::string::npos);
+  ASSERT_EQ(Post(port_, "/api/experiments/" + id + "/stop", "").Json()["ended"], true);
+  const auto full = Post(port_, "/api/experiments", R"({"agent":"q-learning","environment":"grid"})");
+  EXPECT_EQ(full.status, 409u);
+  EXPECT_NE(full.Json()["error"].get<std::string>().find("close a finished one"), std::string::npos);
+  ASSERT_EQ(Post(port_, "/api/experiments/" + id + "/close", "{}").status, 200u);
+  EXPECT_TRUE(Get(port_, "/api/experiments").Json().empty());
+  EXPECT_TRUE(std::filesystem::exists(out_ / id / "episodes.csv"));
+  EXPECT_TRUE(std::filesystem::exists(out_ / id / "manifest.json"));
+  EXPECT_EQ(Post(port_, "/api/experiments/" + id + "/close", "").status, 404u);
+  const auto next = Post(port_, "/api/experiments", R"({"agent":"q-learning","environment":"grid"})");
+  ASSERT_EQ(next.status, 201u) << next.body;
+  EXPECT_NE(next.Json()["id"], id);
+}
+
+TEST_F(UiFixture, AFinishedRunKeepsItsLastFrameForAClientThatSubscribesLater) {
+  StartServer();
+  WebSocket first(port_);
+  const auto reply = Post(port_, "/api/experiments",
+                          R"({"agent":"q-learning","environment":"grid","seed":2,"parameters":{"experiment.episodes":"20"}})");
+  ASSERT_EQ(reply.status, 201u) << reply.body;
+  const std::string id = reply.Json()["id"];
+  ASSERT_TRUE(first.ReadUntil([&](const json& m) {
+    if (m["type"] != "experiments") return false;
+    for (const json& e : m["experiments"])
+      if (e["id"] == id) return e["status"] == "completed";
+    return false;
+  }));
+  WebSocket later(port_);
+  later.Send(json{{"type", "subscribe"}, {"id", id}}.dump());
+  const auto frame = later.ReadUntil([&](const json& m) { return m["type"] == "frame" && m["id"] == id; });
+  ASSERT_TRUE(frame);
+  EXPECT_TRUE((*frame)["svg"].get<std::string>().starts_with("<svg"));
+}
+
+TEST(UiRestart, AServerRestartedOnTheSameFolderStartsAfterTheIdsAlreadyThere) {
+  const auto out = FreshFolder("restart");
+  const StartRequest grid{.agent = "q-learning", .environment = "grid", .seed = 1,
+                          .parameters = {{"experiment.episodes", "5"}}};
+  for (const std::string expected : {"e1", "e2"}) {
+    ExperimentManager first(out, false);
+    EXPECT_EQ(first.Start(grid), expected);
+  }
+  std::filesystem::create_directories(out / "e9");       // an earlier server's folder, however it ended
+  std::filesystem::create_directories(out / "e10-old");  // not an id
+  ExperimentManager restarted(out, false);
+  EXPECT_EQ(restarted.Start(grid), "e10");
+  EXPECT_EQ(restarted.Start(grid), "e11");
+  std::filesystem::remove_all(out);
+}
+
 TEST_F(UiFixture, ForeignOriginsAndForeignHostNamesAreRefused) {
   StartServer();
   const auto cross_site = Http(port_, "POST", "/api/experiments", R"({"agent":"q-learning","environment":"grid"})",

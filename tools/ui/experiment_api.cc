@@ -309,6 +309,9 @@ std::vector<std::string> ExperimentApi::Subscribed(const std::string& id) {
   } catch (const ManagerError& e) {
     throw ApiError(404, e.what());
   }
+  // The latest frame at once: a finished run's last one, or a running one's until the next.
+  std::uint64_t seen = 0;
+  if (auto frame = manager_.FrameNewerThan(id, seen)) return {json{{"type", "frame"}, {"id", id}, {"svg", std::move(*frame)}}.dump()};
   return {};
 }
 

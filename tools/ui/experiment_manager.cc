@@ -128,14 +128,16 @@ class ExperimentManager::LiveObserver final : public ExperimentObserver {
     live_.curve->Add(*episode, *episode_return);
   }
 
- private:
   void RenderFrame() {
+    if (!renderer_) return;
     std::optional<std::string> svg = renderer_(*live_.runner, live_.presenting.load(std::memory_order_relaxed));
     if (!svg) return;
     std::lock_guard lock(live_.mutex);
     live_.frame = std::move(*svg);
     ++live_.frame_number;
   }
+
+ private:
 
   Live& live_;
   const FrameRenderer& renderer_;
@@ -243,6 +245,14 @@ std::string ExperimentManager::Start(const StartRequest& request) {
     } catch (const std::exception& e) {  // an observer's error: the report could not be written
       result.outcome = RunResult::Outcome::kFailed;
       result.error = e.what();
+    }
+    // The last state stays on the card of a finished run (a page that opens later sees it too).
+    if (result.outcome != RunResult::Outcome::kFailed) {
+      try {
+        started.observer->RenderFrame();
+      } catch (const std::exception& e) {
+        spdlog::warn("rlbridge ui: {}: no last frame: {}", started.id, e.what());
+      }
     }
     {
       const ExperimentStatus status = result.outcome == RunResult::Outcome::kCompleted ? ExperimentStatus::kCompleted

@@ -7,7 +7,7 @@ add_test(NAME ui_browser_npm_ci COMMAND ${runner} install ${CMAKE_CURRENT_SOURCE
 set_tests_properties(ui_browser_npm_ci PROPERTIES LABELS "browser" FIXTURES_SETUP ui_browser_modules TIMEOUT 300)
 
 # Each takes about 10 s; skipped (77) only without node/npm/Chromium outside CI.
-foreach(script ui_browser_test ui_sessions_browser_test ui_curve_browser_test)
+foreach(script ui_browser_test ui_sessions_browser_test ui_fast_run_browser_test)
   string(REPLACE "_test" "" name ${script})
   add_test(NAME ${name}
            COMMAND ${runner} run ${script}.mjs ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}

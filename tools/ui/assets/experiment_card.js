@@ -114,7 +114,8 @@ export class ExperimentCard {
   }
 
   refreshSubscription() {
-    const wanted = this.visible && this.status === 'running';
+    // A finished run's subscription costs the server nothing and brings its last frame.
+    const wanted = this.visible;
     if (wanted === this.subscribed) return;
     this.subscribed = wanted;
     if (wanted) this.channel.subscribe(this.id);

@@ -2,9 +2,12 @@
 // the card's curve must be the CSV's episodes, every one, binned. The test reads the bins the card
 // drew (the curve's data-bins: [first episode, last episode, mean, min, max] per bin of
 // data-episodes-per-bin episodes) and computes the same bins from the report file by plain
-// chunking; then it reloads the page and checks that the whole curve comes back.
+// chunking; then it reloads the page and checks that the whole curve comes back. Then the run's
+// record: the card shows the seed the server picked, and its "copy as rlbridge run" command is the
+// manifest's. Last the lifecycle: the finished card closes (its files stay), and a server
+// restarted on the same --out starts its experiments under new ids.
 //
-//   node ui_curve_browser_test.mjs --rlbridge build/tools/rlbridge --modules DIR --out DIR [--chromium PATH]
+//   node ui_fast_run_browser_test.mjs --rlbridge build/tools/rlbridge --modules DIR --out DIR [--chromium PATH]
 //
 // Exit 0 = passed, 1 = failed, 77 = skipped (no Chromium, and CI is not set).
 
@@ -49,14 +52,14 @@ async function drawnCurve(page, selector) {
 async function main() {
   const options = parseArguments(process.argv.slice(2), { chromium: '/usr/bin/chromium' }, ['rlbridge', 'modules', 'out']);
   const out = path.resolve(options.out);
-  return withUiPage({ ...options, out, viewport: { width: 1300, height: 900 } }, async (page, url) => {
+  return withUiPage({ ...options, out, viewport: { width: 1300, height: 900 } }, async (page, url, session) => {
     const pageErrors = [];
     page.on('pageerror', (error) => pageErrors.push(error.message));
     await page.goto(url);
     await page.waitForSelector('body[data-ready="true"]');
     await page.waitForSelector('#connection.open');
     const id = await startExperiment(page, {
-      environment: 'int-int/grid', agent: 'q-learning', seed: 11, parameters: { 'experiment.episodes': String(kEpisodes) },
+      environment: 'int-int/grid', agent: 'q-learning', parameters: { 'experiment.episodes': String(kEpisodes) },
     });
     const selector = `#exp-${id}-curve svg`;
     await page.waitForSelector(`#exp-${id}[data-status="completed"]`);
@@ -79,6 +82,35 @@ async function main() {
                                [selector, kEpisodes]);
     compare(await drawnCurve(page, selector), expected, 'after a reload');
     console.log('after a reload: the same bins, from episode 1');
+    // The record: the seed the server picked (none was typed) and the command that repeats the run.
+    const manifest = JSON.parse(fs.readFileSync(path.join(out, 'runs', id, 'manifest.json'), 'utf8'));
+    check(manifest.status === 'complete', `the manifest says '${manifest.status}'`);
+    const seedShown = await page.textContent(`#exp-${id}-seed`);
+    check(seedShown === String(manifest.seed), `the card shows seed '${seedShown}', the manifest ${manifest.seed}`);
+    const command = await page.getAttribute(`#exp-${id}-copy-run`, 'data-command');
+    check(command === manifest.rerun && command.includes(`--seed ${manifest.seed}`),
+          `the card's command '${command}' is not the manifest's '${manifest.rerun}'`);
+    console.log(`seed ${seedShown}; copy as: ${command}`);
+
+    // Close the finished card: it goes, its files stay.
+    await page.click(`#exp-${id}-close`);
+    await page.waitForSelector(`#exp-${id}`, { state: 'detached' });
+    check(fs.existsSync(path.join(out, 'runs', id, 'episodes.csv')), 'closing deleted the report');
+
+    // A restart on the same folder: new experiments start, under ids not used before.
+    session.server.stop();
+    await session.server.exit.catch(() => {});
+    const restarted = session.spawn(['ui', '--port', '0', '--out', path.join(out, 'runs')]);
+    const restartedUrl = await restarted.waitForLine(/^rlbridge ui: listening on (http:\/\/\S+)$/);
+    await page.goto(restartedUrl);
+    await page.waitForSelector('#connection.open');
+    const next = await startExperiment(page, {
+      environment: 'int-int/grid', agent: 'q-learning', seed: 1, parameters: { 'experiment.episodes': '100' },
+    });
+    check(next !== id, `the restarted server reused id ${id}`);
+    await page.waitForSelector(`#exp-${next}[data-status="completed"]`);
+    console.log(`after a restart on the same --out: started ${next}`);
+
     check(pageErrors.length === 0, `errors in the page: ${pageErrors.join(' | ')}`);
     console.log('PASS');
     return 0;
