@@ -41,6 +41,15 @@ async function main() {
     check(groups.some((label) => label.startsWith('int-int')), `no int-int group among ${groups.join(', ')}`);
     await selectComponents(page, 'int-int/grid', 'q-learning');
 
+    // What the user typed in the environment's and experiment's fields stays when the agent changes.
+    const episodesDefault = await page.inputValue('[name="experiment.episodes"]');
+    await page.fill('[name="experiment.episodes"]', '1234');
+    await page.selectOption('#agent', 'sarsa');
+    const kept = await page.inputValue('[name="experiment.episodes"]');
+    check(kept === '1234', `experiment.episodes became '${kept}' when the agent changed`);
+    await page.selectOption('#agent', 'q-learning');
+    await page.fill('[name="experiment.episodes"]', episodesDefault);
+
     // An out-of-bounds value at start: the page hints, the server refuses with the CLI's words.
     await page.fill('[name="agent.beta"]', '-1');
     check(await page.getAttribute('[name="agent.beta"]', 'aria-invalid') === 'true', 'no bounds hint for beta = -1');

@@ -96,7 +96,13 @@ async function fillAgents() {
   fillParameters();
 }
 
+// The form is rebuilt for each pick; what the user typed stays wherever the same parameter is
+// still there (the environment's and experiment's fields when only the agent changes, and so on).
 function fillParameters() {
+  const edited = new Map();
+  for (const group of state.groups)
+    for (const editor of group.editors)
+      if (!editor.isDefault()) edited.set(`${group.owner}|${editor.path}`, editor.value());
   const environment = selectedEnvironment();
   const agent = selectedAgent();
   byId('agent-help').textContent = agent ? agent.description || '' : 'no agent fits this environment';
@@ -106,6 +112,14 @@ function fillParameters() {
     createEditorGroup(`Agent: ${agent ? agent.name : '–'}`, 'agent', agent ? agent.parameters : []),
     createEditorGroup('Experiment', 'experiment', state.components.experiment.parameters),
   ];
+  const owners = [environment && key(environment), agent && key(agent), 'experiment'];
+  state.groups.forEach((group, i) => {
+    group.owner = owners[i];
+    for (const editor of group.editors) {
+      const text = edited.get(`${group.owner}|${editor.path}`);
+      if (text !== undefined) editor.restore(text);
+    }
+  });
   parameterBox.replaceChildren(...state.groups.map((g) => g.fieldset));
 }
 

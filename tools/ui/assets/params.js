@@ -94,8 +94,15 @@ export function createEditor(parameter, path) {
   input.addEventListener('input', refreshHint);
   input.addEventListener('change', refreshHint);
 
+  // Puts back a value typed earlier (the form is rebuilt when the agent or environment changes).
+  const restore = (text) => {
+    if (input.type === 'checkbox') input.checked = text === 'true';
+    else input.value = text;
+    refreshHint();
+  };
+
   row.append(label, input, hint, help);
-  return { row, input, path, value, isDefault: () => value() === defaultText };
+  return { row, input, path, value, restore, isDefault: () => value() === defaultText };
 }
 
 // A fieldset of editors for one component ("agent", "environment" or "experiment" prefix).
