@@ -221,9 +221,30 @@ TEST_F(CurvesTest, ScriptHasOneDatablockPerCurveWithXYAndForAnAggregateTheHalfWi
   EXPECT_THAT(script, Not(HasSubstr("$curve1 using 1:($2-$3)")));
   EXPECT_THAT(script, HasSubstr("title 'single'"));
   EXPECT_THAT(script, HasSubstr("title 'runs'"));
-  EXPECT_THAT(script, HasSubstr("set key bottom right title 'trailing average of 2'"));
+  // Rising curves: the key goes bottom right, boxed, where they are not.
+  EXPECT_THAT(script, HasSubstr("set key bottom right box lc rgb '#a0a0a0' opaque title 'trailing average of 2'"));
+  // The band is outlined in its curve's colour; whole-number episodes are ticked as such.
+  EXPECT_THAT(script, HasSubstr("with filledcurves lc rgb '#D55E00' fs transparent solid 0.2 border lc rgb '#D55E00'"));
+  EXPECT_THAT(script, HasSubstr("set format x '%.0f'"));
   EXPECT_THAT(script, HasSubstr("set ylabel 'mean episode_return ± 95 % CI'"));
   EXPECT_THAT(script, HasSubstr("set output 'curve.svg'"));  // gnuplot runs in the output's folder
+}
+
+TEST_F(CurvesTest, TheKeyGoesWhereTheCurvesAreNotOrWhereTheAuthorSays) {
+  PlotRequest request = Request({{Write("episodes.csv", kReport), ""}});
+  request.y = "episode_length";  // 30, 20, 12, 10: falling
+  EXPECT_THAT(GnuplotScript(request, LoadCurves(request), OutputFormat::kSvg), HasSubstr("set key top right box"));
+  request.legend = "outside";
+  EXPECT_THAT(GnuplotScript(request, LoadCurves(request), OutputFormat::kSvg), HasSubstr("set key outside right top box"));
+  request.legend = "top-left";
+  EXPECT_THAT(GnuplotScript(request, LoadCurves(request), OutputFormat::kSvg), HasSubstr("set key top left box"));
+  request.legend = "none";
+  EXPECT_THAT(GnuplotScript(request, LoadCurves(request), OutputFormat::kSvg), HasSubstr("unset key"));
+  request.xlabel = "episode";
+  request.ylabel = "steps to the goal";
+  EXPECT_THAT(GnuplotScript(request, LoadCurves(request), OutputFormat::kSvg), HasSubstr("set ylabel 'steps to the goal'"));
+  request.band_alpha = 1.5;
+  EXPECT_THAT(ErrorOf(request), HasSubstr("band alpha 1.500000: must be from 0 (clear) to 1 (solid)"));
 }
 
 TEST_F(CurvesTest, ScriptQuotesUserTextSoItCannotEndTheCommand) {

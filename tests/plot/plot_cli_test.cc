@@ -95,5 +95,16 @@ TEST_F(PlotCliTest, PlotRefusesBadInputWithExitOneAndWritesNothing) {
   for (const char* name : {"a.svg", "b.svg", "c.gif", "d.svg"}) EXPECT_FALSE(std::filesystem::exists(folder_ / name));
 }
 
+TEST_F(PlotCliTest, PlotReplacesAnExistingFigureOnlyWithOverwrite) {
+  const auto report = Write("episodes.csv", testing::kReport).string();
+  const auto output = Write("fig.svg", "mine").string();
+  EXPECT_EQ(Rlbridge({"plot", report, "-o", output}), 1);
+  EXPECT_EQ(Read(output), "mine");
+  EXPECT_EQ(Rlbridge({"plot", report, "--xlabel", "episode", "--ylabel", "return", "--legend", "top-left",
+                      "--band-alpha", "0.3", "--bin", "2", "--max-points", "100", "--overwrite", "-o", output}),
+            0);
+  EXPECT_THAT(Read(output), HasSubstr("<svg"));
+}
+
 }  // namespace
 }  // namespace rlbridge::plot

@@ -114,7 +114,8 @@ TEST_F(PlotOutputTest, PngAndPdfHaveTheirMagicBytes) {
 }
 
 TEST_F(PlotOutputTest, LatexWritesThePictureAndItsDrawingBesideIt) {
-  Plot(Comparison("figures/curve.tex"));  // the folder is made
+  std::filesystem::create_directories(folder_ / "figures");
+  Plot(Comparison("figures/curve.tex"));
   const std::string tex = Read(folder_ / "figures/curve.tex");
   EXPECT_THAT(tex, HasSubstr("\\begin{picture}"));
   // By its name alone, so that the .tex works wherever the paper keeps its figures.
@@ -126,8 +127,11 @@ TEST_F(PlotOutputTest, LatexWritesThePictureAndItsDrawingBesideIt) {
 
 TEST_F(PlotOutputTest, TheSameInputGivesTheSameBytesInEveryFormat) {
   for (const std::string extension : {".svg", ".png", ".pdf", ".tex"}) {
-    Plot(Comparison("first" + extension));
-    Plot(Comparison("second" + extension));
+    // The .tex's drawing is first.pdf again: replacing the .pdf format's is meant here.
+    PlotRequest first_request = Comparison("first" + extension), second_request = Comparison("second" + extension);
+    first_request.overwrite = second_request.overwrite = true;
+    Plot(first_request);
+    Plot(second_request);
     const std::string first = Read(folder_ / ("first" + extension));
     ASSERT_FALSE(first.empty()) << extension;
     if (extension == ".tex") {
@@ -181,10 +185,40 @@ TEST_F(PlotOutputTest, TheKeptScriptDrawsTheSamePlotWhenRunAgain) {
   EXPECT_EQ(Read(request.output), first);
 }
 
-TEST_F(PlotOutputTest, AnExistingPlotIsReplaced) {
+TEST_F(PlotOutputTest, AnExistingPlotIsReplacedOnlyWithOverwrite) {
   Write("curve.svg", "old");
-  Plot(Comparison("curve.svg"));
+  PlotRequest request = Comparison("curve.svg");
+  EXPECT_THAT(ErrorOf(request), HasSubstr("curve.svg exists; give --overwrite to replace it"));
+  EXPECT_EQ(Read(folder_ / "curve.svg"), "old");
+  request.overwrite = true;
+  Plot(request);
   EXPECT_THAT(Read(folder_ / "curve.svg"), StartsWith("<?xml"));
+}
+
+TEST_F(PlotOutputTest, ATexsExistingDrawingIsNotReplacedWithoutOverwrite) {
+  Write("fig.pdf", "my own figure");
+  EXPECT_THAT(ErrorOf(Comparison("fig.tex")), HasSubstr("fig.pdf exists; give --overwrite"));
+  EXPECT_EQ(Read(folder_ / "fig.pdf"), "my own figure");
+  EXPECT_FALSE(std::filesystem::exists(folder_ / "fig.tex"));
+}
+
+TEST_F(PlotOutputTest, AMissingOutputFolderIsAnErrorNotMadeSilently) {
+  EXPECT_THAT(ErrorOf(Comparison("missing/dir/x.png")), HasSubstr("no such folder for x.png; make it first"));
+  EXPECT_FALSE(std::filesystem::exists(folder_ / "missing"));
+}
+
+TEST_F(PlotOutputTest, LabelsAndTheKeyPlaceAreTheAuthors) {
+  PlotRequest request = Comparison("curve.svg");
+  request.xlabel = "episode (after 10 warm-up)";
+  request.ylabel = "return (reward per episode)";
+  request.legend = "outside";
+  Plot(request);
+  const std::string svg = Read(request.output);
+  EXPECT_THAT(svg, HasSubstr("episode (after 10 warm-up)"));
+  EXPECT_THAT(svg, HasSubstr("return (reward per episode)"));
+  request.legend = "middle";
+  request.overwrite = true;
+  EXPECT_THAT(ErrorOf(request), HasSubstr("legend 'middle': use top-left"));
 }
 
 TEST_F(PlotOutputTest, MissingGnuplotSaysWhatToInstall) {

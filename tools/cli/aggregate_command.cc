@@ -30,6 +30,7 @@ int PlotSettings(const SweepAggregateResult& result, const AggregateFlags& flags
   plot::PlotRequest request;
   request.y = result.metric;
   request.output = flags.plot;
+  request.overwrite = true;  // derived, like the tables the aggregate writes again each time
   for (const SettingScore& s : result.settings)
     if (s.complete > 0)
       request.series.push_back(

@@ -34,8 +34,9 @@ Smoothing (--smooth W): each point becomes the mean of the W points of its windo
 
 Output (-o): the format follows the extension: .svg, .png, .pdf, or .tex for LaTeX (gnuplot's cairolatex:
   FILE.tex holds the text, set in the paper's font, and \includegraphics{FILE} the drawing FILE.pdf
-  written beside it; \input{FILE.tex} in a document that loads graphicx and color). An existing file is
-  replaced: a plot is made again from its CSVs, and the same CSVs give the same bytes.
+  written beside it; \input{FILE.tex} in a document that loads graphicx and color). An existing file (or
+  the .tex's .pdf) is never replaced without --overwrite; the output's folder must exist. The same CSVs
+  give the same bytes.
 
 Needs gnuplot (Debian gnuplot-nox). Exit codes: 0 written, 1 not written (the message says why).)";
 
@@ -86,6 +87,16 @@ void AddPlotCommand(CLI::App& root, int& exit_code) {
       ->capture_default_str()
       ->check(CLI::IsMember({"trailing", "centred"}));
   command->add_option("--title", flags->request.title, "title above the plot (default: none, as papers caption it)");
+  command->add_option("--xlabel", flags->request.xlabel, "x axis label, units and all (default: the --x column)");
+  command->add_option("--ylabel", flags->request.ylabel, "y axis label (default: the --y column)");
+  command->add_option("--legend", flags->request.legend,
+                      "key place: top-left, top-right, bottom-left, bottom-right, outside, none, or auto (where the curves are not)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "top-left", "top-right", "bottom-left", "bottom-right", "outside", "none"}));
+  command->add_option("--band-alpha", flags->request.band_alpha, "opacity of the 95 % bands, 0..1 (each is outlined too)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  command->add_flag("--overwrite", flags->request.overwrite, "replace an existing output (and a .tex's .pdf)");
   command->add_option("--script", flags->request.script,
                       "also keep the gnuplot script (data inline) here, to adjust and rerun with gnuplot");
   command->add_option("-o,--output", flags->request.output, "the plot: FILE.svg, .png, .pdf or .tex")->required();

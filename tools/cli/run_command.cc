@@ -113,6 +113,8 @@ int PlotReports(const std::vector<std::filesystem::path>& reports, int runs, con
     plot::PlotRequest request;
     request.series.push_back({runs == 1 ? report : AggregatePath(report, ".csv"), agent});
     request.output = std::filesystem::path(request.series.front().csv).replace_extension(".svg");
+    // Drawn from the report just written, which the run already refused to replace without --overwrite.
+    request.overwrite = true;
     try {
       plot::Plot(request);
       StderrLog().info("rlbridge run: plotted {}", request.output.string());

@@ -157,6 +157,8 @@ std::vector<Curve> LoadCurves(const PlotRequest& request) {
   if (request.smoothing_window < 1 || request.smoothing_window > kMaxSmoothingWindow)
     throw PlotError("smoothing window " + std::to_string(request.smoothing_window) + ": must be from 1 (none) to " +
                     std::to_string(kMaxSmoothingWindow));
+  if (!(request.band_alpha >= 0 && request.band_alpha <= 1))
+    throw PlotError("band alpha " + std::to_string(request.band_alpha) + ": must be from 0 (clear) to 1 (solid)");
   if (request.bin < 1 || request.bin > kMaxBin)
     throw PlotError("bin " + std::to_string(request.bin) + ": must be from 1 (none) to " + std::to_string(kMaxBin) +
                     " points");

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cmath>
 #include <string_view>
 
 #include "core/reporting/number_format.h"
@@ -15,8 +16,8 @@ namespace {
 // on white) replaced by grey; one colour per series, so kMaxSeries is its size.
 constexpr std::array<std::string_view, kMaxSeries> kColours{"#0072B2", "#D55E00", "#009E73", "#CC79A7",
                                                             "#E69F00", "#56B4E9", "#000000", "#808080"};
-constexpr double kBandOpacity = 0.2;
 constexpr double kLineWidth = 2;
+constexpr double kBandOutlineWidth = 0.6;  // thin, so overlapping bands stay apart without competing with the curves
 
 // 16:10 throughout; the vector ones 5 in wide, a figure across a single-column page (LaTeX scales
 // the .tex with \resizebox, the PDF with \includegraphics[width=...]).
@@ -74,7 +75,27 @@ void AppendDatablock(std::string& script, const Curve& curve, std::size_t index)
   script += "EOD\n";
 }
 
+// gnuplot's words for the key's place (plot.h's `legend`).
+std::string KeyPlace(const PlotRequest& request, std::span<const Curve> curves) {
+  if (request.legend == "auto") {
+    int rising = 0;
+    for (const Curve& c : curves) rising += c.y.back() >= c.y.front() ? 1 : -1;
+    return rising >= 0 ? "bottom right" : "top right";
+  }
+  if (request.legend == "outside") return "outside right top";
+  std::string place = request.legend;
+  std::replace(place.begin(), place.end(), '-', ' ');
+  return place;
+}
+
 }  // namespace
+
+void CheckLegend(const std::string& legend) {
+  for (std::string_view known : {"auto", "top-left", "top-right", "bottom-left", "bottom-right", "outside", "none"})
+    if (legend == known) return;
+  throw PlotError("legend '" + legend +
+                  "': use top-left, top-right, bottom-left, bottom-right, outside, none or auto (where the curves are not)");
+}
 
 OutputFormat FormatOf(const std::filesystem::path& output) {
   std::string extension = output.extension().string();
@@ -95,20 +116,32 @@ std::string GnuplotScript(const PlotRequest& request, std::span<const Curve> cur
   script += "set terminal " + std::string(TerminalOf(format)) + "\n";
   script += "set output " + Quoted(request.output.filename().string()) + "\n";
   if (!request.title.empty()) script += "set title " + Text(request.title, format) + "\n";
-  script += "set xlabel " + Text(request.x, format) + "\n";
-  script += "set ylabel " + Text(AxisLabel(request.y, any_band), format) + "\n";
+  script += "set xlabel " + Text(request.xlabel.empty() ? request.x : request.xlabel, format) + "\n";
+  script += "set ylabel " + Text(request.ylabel.empty() ? AxisLabel(request.y, any_band) : request.ylabel, format) + "\n";
   script += "set grid lc rgb '#d0d0d0'\n";
-  script += "set key bottom right";
-  if (request.smoothing_window > 1) script += " title " + Text(SmoothingNote(request), format);
-  script += "\n";
-  script += "set style fill transparent solid " + FormatShortest(kBandOpacity) + " noborder\n";
+  // Whole numbers along x (episodes, steps) are printed as such: no 1e+06 beside 200000.
+  const bool whole_x = std::all_of(curves.begin(), curves.end(), [](const Curve& c) {
+    return std::all_of(c.x.begin(), c.x.end(), [](double x) { return x == std::floor(x) && std::abs(x) < 1e15; });
+  });
+  if (whole_x) script += "set format x '%.0f'\n";
+  if (request.legend == "none") {
+    script += "unset key\n";
+  } else {
+    script += "set key " + KeyPlace(request, curves) + " box lc rgb '#a0a0a0' opaque";
+    if (request.smoothing_window > 1) script += " title " + Text(SmoothingNote(request), format);
+    script += "\n";
+  }
+  script += "set style fill transparent solid " + FormatShortest(request.band_alpha) + " noborder\n";
   for (std::size_t i = 0; i < curves.size(); ++i) AppendDatablock(script, curves[i], i);
   // Bands first, so that no band covers another series' curve.
   std::vector<std::string> elements;
   for (std::size_t i = 0; i < curves.size(); ++i) {
     if (!curves[i].has_band()) continue;
+    // Outlined in its colour, so where bands overlap each one's extent still shows.
     elements.push_back("$curve" + std::to_string(i + 1) + " using 1:($2-$3):($2+$3) with filledcurves lc rgb '" +
-                       std::string(kColours[i]) + "' notitle");
+                       std::string(kColours[i]) + "' fs transparent solid " + FormatShortest(request.band_alpha) +
+                       " border lc rgb '" + std::string(kColours[i]) + "' lw " + FormatShortest(kBandOutlineWidth) +
+                       " notitle");
   }
   for (std::size_t i = 0; i < curves.size(); ++i) {
     elements.push_back("$curve" + std::to_string(i + 1) + " using 1:2 with lines lw " + FormatShortest(kLineWidth) +

@@ -16,6 +16,9 @@ namespace rlbridge::plot {
 
 enum class OutputFormat { kSvg, kPng, kPdf, kLatex };
 
+// PlotError naming the choices for a legend place plot.h does not know.
+void CheckLegend(const std::string& legend);
+
 // From the extension (case-insensitive); PlotError naming the ones there are for any other.
 OutputFormat FormatOf(const std::filesystem::path& output);
 

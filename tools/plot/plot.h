@@ -40,6 +40,14 @@ struct PlotRequest {
   // with the text, and the drawing beside it as a .pdf of the same name).
   std::filesystem::path output;
   std::string title;
+  std::string xlabel;  // empty: the x column's name
+  std::string ylabel;  // empty: the y column's name ("mean NAME ± 95 % CI" with bands)
+  // Where the key goes: top-left, top-right, bottom-left, bottom-right, outside (right of the
+  // plot) or none; auto: bottom-right when the curves end higher than they start (returns that
+  // rise), else top-right, so the key sits where the curves are not.
+  std::string legend = "auto";
+  double band_alpha = 0.2;  // the 95 % bands' opacity, 0..1 (each band also has an outline)
+  bool overwrite = false;   // replace an existing output (and a .tex's .pdf); else PlotError
   // Also keep the gnuplot script (its data inline) here, for an author to adjust and run again
   // with `gnuplot FILE` in the output's folder; empty: none.
   std::filesystem::path script;
@@ -57,10 +65,10 @@ class MissingColumnError : public PlotError {
   using PlotError::PlotError;
 };
 
-// Writes request.output (replacing it: a plot is derived from its CSVs and can be made again);
-// the same request on the same files gives the same bytes. Throws PlotError with a message a user
+// Writes request.output (an existing one, or a .tex's existing .pdf, only with `overwrite`; its
+// folder must exist); the same request on the same files gives the same bytes. Throws PlotError with a message a user
 // can act on: a missing or empty file, a missing column (naming the ones there), an unknown
-// extension, gnuplot missing or failing (with its own message). Safe to call from several threads
+// extension, an existing output without overwrite, a missing output folder, gnuplot missing or failing (with its own message). Safe to call from several threads
 // at once (each call runs its own gnuplot on its own temporary script).
 void Plot(const PlotRequest& request);
 

@@ -125,6 +125,7 @@ HttpAnswer PlotAnswer(const ExperimentManager& manager, const std::string& id) {
   request.series = {{rows, view.agent + " on " + view.environment + " (" + id + ")"}};
   request.output = svg;
   request.max_points = manager.limits().max_curve_bins;  // the card's bins
+  request.overwrite = true;  // our own scratch folder
   try {
     plot::Plot(request);
   } catch (const plot::PlotError& e) {

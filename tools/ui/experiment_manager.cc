@@ -138,7 +138,6 @@ class ExperimentManager::LiveObserver final : public ExperimentObserver {
   }
 
  private:
-
   Live& live_;
   const FrameRenderer& renderer_;
   const ReportedValue* episode_;
