@@ -701,5 +701,22 @@ TEST(UiBinary, PrintsItsListeningLineAndAnswers) {
   std::filesystem::remove_all(out);
 }
 
+TEST(UiBinary, BoundToEveryAddressItPrintsAnAddressABrowserCanOpen) {
+  const auto out = FreshFolder("wildcard");
+  rlbridge::testing::ChildProcess ui({RLBRIDGE_BINARY, "ui", "--host", "0.0.0.0", "--port", "0", "--out", out.string()});
+  const auto line = ui.WaitForLineStartingWith("rlbridge ui: listening on http://", std::chrono::seconds(30));
+  ASSERT_TRUE(line) << "no listening line";
+  EXPECT_EQ(line->find("0.0.0.0"), std::string::npos) << *line;
+  EXPECT_NE(line->find("?token="), std::string::npos) << *line;  // beyond loopback: the token
+  // The printed address answers (it is one of this machine's, or loopback when it has none).
+  const std::string host = line->substr(0, line->find(':'));
+  const auto port = static_cast<std::uint16_t>(std::stoi(line->substr(host.size() + 1)));
+  const std::string token = line->substr(line->find("?token=") + 7);
+  EXPECT_EQ(Get(port, "/api/components?token=" + token).status, 200u);
+  ui.Signal(SIGTERM);
+  EXPECT_TRUE(ui.WaitForExit(std::chrono::seconds(30)));
+  std::filesystem::remove_all(out);
+}
+
 }  // namespace
 }  // namespace rlbridge::ui

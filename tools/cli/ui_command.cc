@@ -1,5 +1,9 @@
 // `rlbridge ui`: the experiment window as a web page (issue 10). Flags in, an ExperimentManager
 // behind a UiServer out; the HTTP/WebSocket API is tools/ui/API.md.
+#include <arpa/inet.h>
+#include <ifaddrs.h>
+#include <net/if.h>
+#include <netinet/in.h>
 #include <unistd.h>
 
 #include <iostream>
@@ -22,6 +26,49 @@
 
 namespace rlbridge::cli {
 namespace {
+
+// The machine's own addresses other than loopback (IPv4, and IPv6 for `::`): where a server bound
+// to every address can be opened from other machines.
+std::vector<std::string> NetworkAddresses(bool with_ipv6) {
+  std::vector<std::string> addresses;
+  ifaddrs* list = nullptr;
+  if (getifaddrs(&list) != 0) return addresses;
+  for (const ifaddrs* entry = list; entry != nullptr; entry = entry->ifa_next) {
+    if (entry->ifa_addr == nullptr || (entry->ifa_flags & IFF_UP) == 0 || (entry->ifa_flags & IFF_LOOPBACK) != 0) continue;
+    char text[INET6_ADDRSTRLEN] = {};
+    if (entry->ifa_addr->sa_family == AF_INET) {
+      inet_ntop(AF_INET, &reinterpret_cast<const sockaddr_in*>(entry->ifa_addr)->sin_addr, text, sizeof text);
+      addresses.push_back(text);
+    } else if (with_ipv6 && entry->ifa_addr->sa_family == AF_INET6) {
+      const auto* v6 = reinterpret_cast<const sockaddr_in6*>(entry->ifa_addr);
+      if (IN6_IS_ADDR_LINKLOCAL(&v6->sin6_addr)) continue;  // needs a %interface a browser rarely takes
+      inet_ntop(AF_INET6, &v6->sin6_addr, text, sizeof text);
+      addresses.push_back("[" + std::string(text) + "]");
+    }
+  }
+  freeifaddrs(list);
+  return addresses;
+}
+
+// The listening line's URL: for a server bound to every address (0.0.0.0, ::), which no browser can
+// open, the machine's first network address instead, and every one logged with a warning.
+std::string ListeningUrl(const ui::UiServer& server, const std::string& host) {
+  std::string url = server.Url();
+  if (host != "0.0.0.0" && host != "::") return url;
+  const std::string bound = host == "::" ? "[::]" : host;
+  const std::vector<std::string> addresses = NetworkAddresses(host == "::");
+  const auto with = [&](const std::string& address) {
+    std::string replaced = url;
+    replaced.replace(replaced.find(bound), bound.size(), address);
+    return replaced;
+  };
+  std::string all;
+  for (const std::string& address : addresses) all += " " + with(address);
+  StderrLog().warn("rlbridge ui: --host {} listens on every address of this machine: anyone on the network who has "
+                   "the token can run experiments here; open{}",
+                   host, all.empty() ? " http://127.0.0.1:" + std::to_string(server.port()) + "/ (no network address found)" : all);
+  return with(addresses.empty() ? "127.0.0.1" : addresses.front());
+}
 
 constexpr int kExitBadInput = 2;
 
@@ -54,7 +101,7 @@ int RunUi(const UiFlags& flags) {
     return kExitBadInput;
   }
   StderrLog().info("rlbridge ui: experiments write their reports to {}/ID/", out.string());
-  std::cout << "rlbridge ui: listening on " << server->Url() << std::endl;
+  std::cout << "rlbridge ui: listening on " << ListeningUrl(*server, flags.host) << std::endl;
   server->Run(/*handle_signals=*/true);
   return 0;
 }
