@@ -109,5 +109,6 @@ std::optional<nlohmann::json> WebSocket::ReadUntil(const std::function<bool(cons
 }
 
 int WebSocket::close_code() const { return impl_->stream.reason().code; }
+std::string WebSocket::close_reason() const { return std::string(impl_->stream.reason().reason.c_str()); }
 
 }  // namespace rlbridge::ui::testing

@@ -44,6 +44,7 @@ class WebSocket {
                                           std::chrono::milliseconds wait = std::chrono::seconds(20));
   // The close code the server sent, after Read returned nullopt.
   int close_code() const;
+  std::string close_reason() const;
 
  private:
   struct Impl;

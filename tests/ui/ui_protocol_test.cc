@@ -501,7 +501,8 @@ TEST_F(UiFixture, BadWebSocketMessagesGetErrorsAndHugeOnesCloseTheConnection) {
   ws.TrySend(std::string(17 * 1024, 'x'));
   while (ws.Read()) {
   }
-  EXPECT_EQ(ws.close_code(), 1009);  // message too big
+  EXPECT_EQ(ws.close_code(), 1009);
+  EXPECT_EQ(ws.close_reason(), "message too big: at most 16384 bytes");
   WebSocket huge(port_);
   huge.TrySend(std::string(4 << 20, 'x'));  // the server may close while this is still being sent
   while (huge.Read()) {

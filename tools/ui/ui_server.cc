@@ -18,6 +18,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <limits>
 #include <chrono>
 #include <csignal>
 #include <deque>
@@ -413,7 +414,10 @@ class UiServer::Impl final : public Publisher {
   awaitable<void> ServeWebSocket(tcp::socket socket, Request request) {
     auto client = std::make_shared<WebSocketClient>(std::move(socket), options_.limits.max_queued_messages);
     client->stream.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
-    client->stream.read_message_max(options_.limits.max_websocket_message_bytes);
+    // The limit is the read buffer's size, not Beast's read_message_max: Beast closes an oversized
+    // message with a bare 1009, while a full buffer is an error here, answered with 1009 and its
+    // reason (API.md). The buffer never grows past the limit, whatever a frame header claims.
+    client->stream.read_message_max(std::numeric_limits<std::size_t>::max());
     error_code error;
     co_await client->stream.async_accept(request, asio::redirect_error(use_awaitable, error));
     if (error) co_return;
@@ -421,10 +425,17 @@ class UiServer::Impl final : public Publisher {
     for (const std::string& message : backend_.Greeting()) client->Enqueue(message);
     asio::co_spawn(io_, WriteQueue(client), asio::detached);
 
-    beast::flat_buffer buffer;
+    const std::size_t limit = options_.limits.max_websocket_message_bytes;
+    beast::flat_buffer buffer(limit);
     for (;;) {
       co_await client->stream.async_read(buffer, asio::redirect_error(use_awaitable, error));
-      if (error) break;  // closed, timed out, or over read_message_max (Beast closes with 1009)
+      if (error == beast::error::buffer_overflow) {
+        const websocket::close_reason reason(websocket::close_code::too_big,
+                                             "message too big: at most " + std::to_string(limit) + " bytes");
+        co_await client->stream.async_close(reason, asio::redirect_error(use_awaitable, error));
+        break;
+      }
+      if (error) break;  // closed or timed out
       const std::string text = beast::buffers_to_string(buffer.data());
       buffer.consume(buffer.size());
       HandleClientMessage(*client, text);
