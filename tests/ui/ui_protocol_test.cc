@@ -13,6 +13,10 @@
 #include <thread>
 #include <vector>
 
+#include <sys/socket.h>
+#include <sys/time.h>
+
+#include <boost/asio.hpp>
 #include <gtest/gtest.h>
 
 #include "core/experiment_runner.h"
@@ -547,6 +551,43 @@ TEST_F(UiFixture, ASlowClientLosesFramesButNeverStallsTheExperimentOrOthers) {
     last = (*stats)["total_steps"];
   }
   ASSERT_TRUE(reader.ReadUntil([&](const json& m) { return m["type"] == "frame"; }));
+}
+
+TEST_F(UiFixture, WebSocketsCannotTakeTheSlotsThePageAndTheApiNeed) {
+  ServerOptions options;
+  options.limits.max_connections = 4;
+  options.limits.max_websockets = 2;
+  StartServer(options);
+  WebSocket first(port_), second(port_);
+  ASSERT_TRUE(second.ReadUntil([](const json& m) { return m["type"] == "experiments"; }));
+  EXPECT_ANY_THROW(WebSocket(port_));  // answered 503 "too many live pages"
+  const auto page = Get(port_, "/");
+  EXPECT_NE(page.status, 503u);
+  EXPECT_EQ(Get(port_, "/api/experiments").status, 200u);
+}
+
+TEST_F(UiFixture, ConnectionsThatSendNothingAreClosedSoTheyCannotLockThePageOut) {
+  ServerOptions options;
+  options.limits.max_connections = 3;
+  StartServer(options);
+  boost::asio::io_context io;
+  std::vector<boost::asio::ip::tcp::socket> idle;
+  for (int i = 0; i < 3; ++i) {
+    idle.emplace_back(io).connect({boost::asio::ip::make_address("127.0.0.1"), port_});
+    // Bounded: a server that never closed it fails the test after 20 s instead of hanging.
+    const timeval wait{20, 0};
+    ::setsockopt(idle.back().native_handle(), SOL_SOCKET, SO_RCVTIMEO, &wait, sizeof wait);
+  }
+  for (auto& socket : idle) {
+    char byte = 0;
+    boost::system::error_code error;
+    socket.read_some(boost::asio::buffer(&byte, 1), error);
+    EXPECT_EQ(error, boost::asio::error::eof) << error.message();  // closed by the server, not timed out here
+  }
+  // Closed on the server's side: the page gets in again.
+  unsigned status = 503;
+  for (int attempt = 0; attempt < 1000 && status == 503; ++attempt) status = Get(port_, "/api/experiments").status;
+  EXPECT_EQ(status, 200u);
 }
 
 TEST_F(UiFixture, ConnectionsOverTheLimitAreAnsweredAt503AndTheServerRecovers) {

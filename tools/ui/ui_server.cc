@@ -45,6 +45,9 @@ using boost::system::error_code;
 
 constexpr auto kTickInterval = std::chrono::milliseconds(100);
 constexpr auto kHttpIdleTimeout = std::chrono::seconds(30);
+// A new connection must send its first request's header within this: one that sends nothing only
+// holds a slot this long (a browser sends at once).
+constexpr auto kFirstRequestDeadline = std::chrono::seconds(3);
 constexpr std::string_view kTokenCookie = "rlbridge_token";
 
 std::string_view View(beast::string_view text) { return {text.data(), text.size()}; }
@@ -338,14 +341,33 @@ class UiServer::Impl final : public Publisher {
 
   awaitable<void> ServeConnection(tcp::socket socket) {
     ConnectionCount counted(connections_);
+    // Per source address beyond loopback (the page's own machine is not limited): one machine
+    // on the network cannot take every slot.
+    error_code peer_error;
+    const auto peer = socket.remote_endpoint(peer_error).address();
+    const bool limited_source = !peer_error && !peer.is_loopback();
+    const std::string source = limited_source ? peer.to_string() : std::string();
+    if (limited_source) ++per_source_[source];
+    struct SourceCount {
+      std::map<std::string, std::size_t>& counts;
+      const std::string& source;
+      ~SourceCount() {
+        if (!source.empty() && --counts[source] == 0) counts.erase(source);
+      }
+    } source_counted{per_source_, source};
     beast::tcp_stream stream(std::move(socket));
-    if (connections_ > options_.limits.max_connections) {
+    const bool source_over = limited_source && per_source_[source] > options_.limits.max_connections_per_source;
+    if (connections_ > options_.limits.max_connections || source_over) {
       // Answered before reading anything, so idle connections over the limit hold nothing for long.
       Request minimal;
       minimal.version(11);
       Response response = MakeResponse(minimal, 503, "application/json",
-                                       ErrorJson("too many connections (limit " +
-                                                 std::to_string(options_.limits.max_connections) + "); close other tabs"));
+                                       ErrorJson(source_over ? "too many connections from " + source + " (limit " +
+                                                                   std::to_string(options_.limits.max_connections_per_source) +
+                                                                   " per address); close other tabs"
+                                                             : "too many connections (limit " +
+                                                                   std::to_string(options_.limits.max_connections) +
+                                                                   "); close other tabs"));
       response.keep_alive(false);
       stream.expires_after(std::chrono::seconds(5));
       error_code error;
@@ -354,11 +376,11 @@ class UiServer::Impl final : public Publisher {
       co_return;
     }
     beast::flat_buffer buffer;
-    for (;;) {
+    for (bool first = true;; first = false) {
       http::request_parser<http::string_body> parser;
       parser.header_limit(static_cast<std::uint32_t>(options_.limits.max_header_bytes));
       parser.body_limit(options_.limits.max_body_bytes);
-      stream.expires_after(kHttpIdleTimeout);
+      stream.expires_after(first ? kFirstRequestDeadline : kHttpIdleTimeout);
       error_code error;
       co_await http::async_read(stream, buffer, parser, asio::redirect_error(use_awaitable, error));
       if (error == http::error::end_of_stream || error == asio::error::operation_aborted ||
@@ -388,11 +410,19 @@ class UiServer::Impl final : public Publisher {
       if (auto denial = Denial(request, access)) {
         response = std::move(denial);
       } else if (websocket::is_upgrade(request)) {
-        if (target.path == "/ws") {
+        if (target.path == "/ws" && websockets_ >= options_.limits.max_websockets) {
+          // WebSockets stay long; capped below max_connections, so pages and API calls always get in.
+          response = MakeResponse(request, 503, "application/json",
+                                  ErrorJson("too many live pages (limit " + std::to_string(options_.limits.max_websockets) +
+                                            " WebSocket connections); close other tabs"));
+          response->keep_alive(false);
+        } else if (target.path == "/ws") {
+          ConnectionCount live(websockets_);
           co_await ServeWebSocket(stream.release_socket(), std::move(request));
           co_return;
+        } else {
+          response = MakeResponse(request, 404, "application/json", ErrorJson("the WebSocket is at /ws"));
         }
-        response = MakeResponse(request, 404, "application/json", ErrorJson("the WebSocket is at /ws"));
       } else {
         response = Answer(request, target);
         if (request.method() == http::verb::head) {  // the GET's headers, no body
@@ -505,6 +535,8 @@ class UiServer::Impl final : public Publisher {
   ServerOptions options_;
   Backend& backend_;
   std::size_t connections_ = 0;  // before io_: coroutine frames destroyed with io_ still count down
+  std::size_t websockets_ = 0;
+  std::map<std::string, std::size_t> per_source_;  // open connections per non-loopback address
   asio::io_context io_;
   tcp::acceptor acceptor_;
   asio::steady_timer tick_timer_;

@@ -26,6 +26,8 @@ struct ServerLimits {
   std::size_t max_body_bytes = 64 * 1024;
   std::size_t max_websocket_message_bytes = 16 * 1024;
   std::size_t max_connections = 64;
+  std::size_t max_websockets = 32;              // of max_connections: the rest stay for HTTP
+  std::size_t max_connections_per_source = 16;  // from one address beyond loopback
   std::size_t max_queued_messages = 64;  // per WebSocket client
 };
 
