@@ -18,11 +18,12 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
-#include <limits>
 #include <chrono>
 #include <csignal>
 #include <deque>
+#include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string_view>
@@ -145,7 +146,7 @@ struct WebSocketClient {
   };
 
   WebSocketClient(tcp::socket socket, std::size_t max_queued)
-      : stream(std::move(socket)), wake(stream.get_executor()), max_queued(max_queued) {}
+      : stream(std::move(socket)), wake(stream.get_executor()), writer_done(stream.get_executor()), max_queued(max_queued) {}
 
   void Enqueue(const std::string& text, const std::string& latest_of = {}) {
     if (closed) return;
@@ -170,6 +171,11 @@ struct WebSocketClient {
 
   websocket::stream<beast::tcp_stream> stream;
   asio::steady_timer wake;
+  // A close the reader asks for is sent by the writer (Beast allows one write at a time), which
+  // then ends and cancels writer_done.
+  std::optional<websocket::close_reason> close_with;
+  asio::steady_timer writer_done;
+  bool writer_ended = false;
   std::deque<Outgoing> queue;
   std::set<std::string> subscriptions;
   std::size_t max_queued;
@@ -444,9 +450,10 @@ class UiServer::Impl final : public Publisher {
   awaitable<void> ServeWebSocket(tcp::socket socket, Request request) {
     auto client = std::make_shared<WebSocketClient>(std::move(socket), options_.limits.max_queued_messages);
     client->stream.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
-    // The limit is the read buffer's size, not Beast's read_message_max: Beast closes an oversized
-    // message with a bare 1009, while a full buffer is an error here, answered with 1009 and its
-    // reason (API.md). The buffer never grows past the limit, whatever a frame header claims.
+    // The limit is checked here as a message arrives in pieces, not by Beast's read_message_max:
+    // Beast closes an oversized message with a bare 1009 (and a full read buffer fails the stream),
+    // while this closes it with 1009 and its reason (API.md). The buffer never holds more than the
+    // limit plus one piece, whatever a frame header claims.
     client->stream.read_message_max(std::numeric_limits<std::size_t>::max());
     error_code error;
     co_await client->stream.async_accept(request, asio::redirect_error(use_awaitable, error));
@@ -455,17 +462,23 @@ class UiServer::Impl final : public Publisher {
     for (const std::string& message : backend_.Greeting()) client->Enqueue(message);
     asio::co_spawn(io_, WriteQueue(client), asio::detached);
 
+    constexpr std::size_t kReadPiece = 4096;
     const std::size_t limit = options_.limits.max_websocket_message_bytes;
-    beast::flat_buffer buffer(limit);
+    beast::flat_buffer buffer;
     for (;;) {
-      co_await client->stream.async_read(buffer, asio::redirect_error(use_awaitable, error));
-      if (error == beast::error::buffer_overflow) {
-        const websocket::close_reason reason(websocket::close_code::too_big,
-                                             "message too big: at most " + std::to_string(limit) + " bytes");
-        co_await client->stream.async_close(reason, asio::redirect_error(use_awaitable, error));
+      co_await client->stream.async_read_some(buffer, kReadPiece, asio::redirect_error(use_awaitable, error));
+      if (error) break;  // closed or timed out
+      if (buffer.size() > limit) {
+        client->close_with = websocket::close_reason(websocket::close_code::too_big,
+                                                     "message too big: at most " + std::to_string(limit) + " bytes");
+        client->wake.cancel();
+        if (!client->writer_ended) {
+          client->writer_done.expires_at(asio::steady_timer::time_point::max());
+          co_await client->writer_done.async_wait(asio::redirect_error(use_awaitable, error));
+        }
         break;
       }
-      if (error) break;  // closed or timed out
+      if (!client->stream.is_message_done()) continue;
       const std::string text = beast::buffers_to_string(buffer.data());
       buffer.consume(buffer.size());
       HandleClientMessage(*client, text);
@@ -480,6 +493,10 @@ class UiServer::Impl final : public Publisher {
   awaitable<void> WriteQueue(std::shared_ptr<WebSocketClient> client) {
     while (!client->closed) {
       error_code error;
+      if (client->close_with) {
+        co_await client->stream.async_close(*client->close_with, asio::redirect_error(use_awaitable, error));
+        break;
+      }
       if (client->queue.empty()) {
         client->wake.expires_at(asio::steady_timer::time_point::max());
         co_await client->wake.async_wait(asio::redirect_error(use_awaitable, error));
@@ -494,6 +511,8 @@ class UiServer::Impl final : public Publisher {
         break;
       }
     }
+    client->writer_ended = true;
+    client->writer_done.cancel();
   }
 
   void HandleClientMessage(WebSocketClient& client, const std::string& text) {
