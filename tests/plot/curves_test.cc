@@ -224,7 +224,8 @@ TEST_F(CurvesTest, ScriptHasOneDatablockPerCurveWithXYAndForAnAggregateTheHalfWi
   // Rising curves: the key goes bottom right, boxed, where they are not.
   EXPECT_THAT(script, HasSubstr("set key bottom right box lc rgb '#a0a0a0' opaque title 'trailing average of 2'"));
   // The band is outlined in its curve's colour; whole-number episodes are ticked as such.
-  EXPECT_THAT(script, HasSubstr("with filledcurves lc rgb '#D55E00' fs transparent solid 0.2 border lc rgb '#D55E00'"));
+  EXPECT_THAT(script, HasSubstr("$curve2 using 1:($2+$3) with lines lw 0.6 lc rgb '#D55E00' notitle"));
+  EXPECT_THAT(script, HasSubstr("set style fill transparent solid 0.2 noborder"));
   EXPECT_THAT(script, HasSubstr("set format x '%.0f'"));
   EXPECT_THAT(script, HasSubstr("set ylabel 'mean episode_return ± 95 % CI'"));
   EXPECT_THAT(script, HasSubstr("set output 'curve.svg'"));  // gnuplot runs in the output's folder

@@ -96,12 +96,17 @@ TEST_F(PlotOutputTest, SvgOfAggregatesHasABandThenACurveWithItsLabelForEach) {
   const PlotRequest request = Comparison("curve.svg");
   Plot(request);
   const auto elements = PlotElements(request.output);
-  ASSERT_EQ(elements.size(), 4u);
+  // Two bands, their four edges (lines without a key entry), then the two curves.
+  ASSERT_EQ(elements.size(), 8u);
   EXPECT_TRUE(elements[0].band);
   EXPECT_TRUE(elements[1].band);
-  EXPECT_EQ(elements[2].text, "Q-learning");
-  EXPECT_FALSE(elements[2].band);
-  EXPECT_EQ(elements[3].text, "SARSA");
+  for (std::size_t edge = 2; edge < 6; ++edge) {
+    EXPECT_FALSE(elements[edge].band);
+    EXPECT_EQ(elements[edge].text, "");
+  }
+  EXPECT_EQ(elements[6].text, "Q-learning");
+  EXPECT_FALSE(elements[6].band);
+  EXPECT_EQ(elements[7].text, "SARSA");
   EXPECT_THAT(Read(request.output), HasSubstr("<text>grid</text>"));
   EXPECT_THAT(Read(request.output), HasSubstr("<text>trailing average of 2</text>"));
 }

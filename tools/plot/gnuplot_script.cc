@@ -137,11 +137,16 @@ std::string GnuplotScript(const PlotRequest& request, std::span<const Curve> cur
   std::vector<std::string> elements;
   for (std::size_t i = 0; i < curves.size(); ++i) {
     if (!curves[i].has_band()) continue;
-    // Outlined in its colour, so where bands overlap each one's extent still shows.
     elements.push_back("$curve" + std::to_string(i + 1) + " using 1:($2-$3):($2+$3) with filledcurves lc rgb '" +
-                       std::string(kColours[i]) + "' fs transparent solid " + FormatShortest(request.band_alpha) +
-                       " border lc rgb '" + std::string(kColours[i]) + "' lw " + FormatShortest(kBandOutlineWidth) +
-                       " notitle");
+                       std::string(kColours[i]) + "' notitle");
+  }
+  // Each band's edges in its colour (gnuplot 5.4's filledcurves draws no border), so where bands
+  // overlap each one's extent still shows.
+  for (std::size_t i = 0; i < curves.size(); ++i) {
+    if (!curves[i].has_band()) continue;
+    for (const char* edge : {"($2-$3)", "($2+$3)"})
+      elements.push_back("$curve" + std::to_string(i + 1) + " using 1:" + edge + " with lines lw " +
+                         FormatShortest(kBandOutlineWidth) + " lc rgb '" + std::string(kColours[i]) + "' notitle");
   }
   for (std::size_t i = 0; i < curves.size(); ++i) {
     elements.push_back("$curve" + std::to_string(i + 1) + " using 1:2 with lines lw " + FormatShortest(kLineWidth) +
