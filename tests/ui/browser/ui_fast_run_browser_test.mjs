@@ -77,6 +77,7 @@ async function main() {
     await page.screenshot({ path: path.join(out, 'ui-fast-curve.png') });
 
     await page.reload();
+    await page.waitForSelector('body[data-ready="true"]');
     await page.waitForSelector('#connection.open');
     await page.waitForFunction(([s, n]) => document.querySelector(s) && Number(document.querySelector(s).dataset.episodes) === n,
                                [selector, kEpisodes]);
@@ -103,6 +104,7 @@ async function main() {
     const restarted = session.spawn(['ui', '--port', '0', '--out', path.join(out, 'runs')]);
     const restartedUrl = await restarted.waitForLine(/^rlbridge ui: listening on (http:\/\/\S+)$/);
     await page.goto(restartedUrl);
+    await page.waitForSelector('body[data-ready="true"]');
     await page.waitForSelector('#connection.open');
     const next = await startExperiment(page, {
       environment: 'int-int/grid', agent: 'q-learning', seed: 1, parameters: { 'experiment.episodes': '100' },
