@@ -344,7 +344,8 @@ ExperimentView ExperimentManager::View(const std::string& id) const {
                       live.episode.load(std::memory_order_relaxed),
                       live.total_steps.load(std::memory_order_relaxed),
                       live.presenting.load(),
-                      live.seed};
+                      live.seed,
+                      {}};
   std::lock_guard lock(live.mutex);
   view.error = live.error;
   view.rerun = live.manifest.rerun;
