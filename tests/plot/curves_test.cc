@@ -222,7 +222,7 @@ TEST_F(CurvesTest, ScriptHasOneDatablockPerCurveWithXYAndForAnAggregateTheHalfWi
   EXPECT_THAT(script, HasSubstr("title 'single'"));
   EXPECT_THAT(script, HasSubstr("title 'runs'"));
   // Rising curves: the key goes bottom right, boxed, where they are not.
-  EXPECT_THAT(script, HasSubstr("set key bottom right box lc rgb '#a0a0a0' opaque title 'trailing average of 2'"));
+  EXPECT_THAT(script, HasSubstr("set key bottom right box lc rgb '#a0a0a0' title 'trailing average of 2'"));
   // The band is outlined in its curve's colour; whole-number episodes are ticked as such.
   EXPECT_THAT(script, HasSubstr("$curve2 using 1:($2+$3) with lines lw 0.6 lc rgb '#D55E00' notitle"));
   EXPECT_THAT(script, HasSubstr("set style fill transparent solid 0.2 noborder"));

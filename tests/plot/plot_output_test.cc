@@ -257,6 +257,7 @@ TEST_F(PlotOutputTest, AGnuplotThatHangsIsStoppedAtTheDeadline) {
 TEST_F(PlotOutputTest, GnuplotEndingWithoutTheFileIsAnError) {
   PlotRequest request = Comparison("curve.svg");
   Write("curve.svg", "an old plot");  // not taken for the new one
+  request.overwrite = true;
   request.gnuplot = "true";
   EXPECT_THAT(ErrorOf(request), HasSubstr("curve.svg: gnuplot ended without writing it"));
 }

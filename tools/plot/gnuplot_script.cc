@@ -127,7 +127,7 @@ std::string GnuplotScript(const PlotRequest& request, std::span<const Curve> cur
   if (request.legend == "none") {
     script += "unset key\n";
   } else {
-    script += "set key " + KeyPlace(request, curves) + " box lc rgb '#a0a0a0' opaque";
+    script += "set key " + KeyPlace(request, curves) + " box lc rgb '#a0a0a0'";
     if (request.smoothing_window > 1) script += " title " + Text(SmoothingNote(request), format);
     script += "\n";
   }
