@@ -16,6 +16,8 @@
 #include <sys/socket.h>
 #include <sys/time.h>
 
+#include <utility>  // before Asio: Boost 1.74's awaitable.hpp uses std::exchange without it
+
 #include <boost/asio.hpp>
 #include <gtest/gtest.h>
 
@@ -560,7 +562,7 @@ TEST_F(UiFixture, WebSocketsCannotTakeTheSlotsThePageAndTheApiNeed) {
   StartServer(options);
   WebSocket first(port_), second(port_);
   ASSERT_TRUE(second.ReadUntil([](const json& m) { return m["type"] == "experiments"; }));
-  EXPECT_ANY_THROW(WebSocket(port_));  // answered 503 "too many live pages"
+  EXPECT_ANY_THROW(WebSocket{port_});  // answered 503 "too many live pages"
   const auto page = Get(port_, "/");
   EXPECT_NE(page.status, 503u);
   EXPECT_EQ(Get(port_, "/api/experiments").status, 200u);
@@ -662,7 +664,7 @@ TEST_F(UiFixture, AFinishedRunKeepsItsLastFrameForAClientThatSubscribesLater) {
 
 TEST(UiRestart, AServerRestartedOnTheSameFolderStartsAfterTheIdsAlreadyThere) {
   const auto out = FreshFolder("restart");
-  const StartRequest grid{.agent = "q-learning", .environment = "grid", .seed = 1,
+  const StartRequest grid{.agent = "q-learning", .environment = "grid", .problem_type = std::nullopt, .seed = 1,
                           .parameters = {{"experiment.episodes", "5"}}};
   for (const std::string expected : {"e1", "e2"}) {
     ExperimentManager first(out, false);
