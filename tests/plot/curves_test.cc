@@ -53,6 +53,41 @@ TEST_F(CurvesTest, AReportGivesItsColumnsAsTheCurveWithoutBand) {
   EXPECT_EQ(curves[0].label, "episodes");
 }
 
+TEST_F(CurvesTest, BinningDrawsEachBinsMeanBeforeSmoothing) {
+  // kReport's returns: -29, -19, -11, -9 at episodes 1..4.
+  PlotRequest request = Request({{Write("episodes.csv", kReport), ""}});
+  request.bin = 3;
+  auto curves = LoadCurves(request);
+  EXPECT_THAT(curves[0].x, ElementsAre(2, 4));
+  EXPECT_THAT(curves[0].y, ElementsAre(-59.0 / 3, -9));
+  request.bin = 1;
+  request.max_points = 2;  // 4 points in bins of 1, 2: pairs merge once
+  curves = LoadCurves(request);
+  EXPECT_THAT(curves[0].x, ElementsAre(1.5, 3.5));
+  EXPECT_THAT(curves[0].y, ElementsAre(-24, -10));
+  request.smoothing_window = 2;
+  EXPECT_THAT(LoadCurves(request)[0].y, ElementsAre(-24, -17));
+}
+
+TEST_F(CurvesTest, AnAggregatesBandIsBinnedWithItsMean) {
+  PlotRequest request = Request({{Write("episodes-aggregate.csv", kAggregate), ""}});
+  const auto whole = LoadCurves(request)[0];
+  request.max_points = 2;
+  const auto binned = LoadCurves(request)[0];
+  ASSERT_TRUE(binned.has_band());
+  ASSERT_EQ(binned.half_width.size(), binned.x.size());
+  EXPECT_DOUBLE_EQ(binned.half_width[0], (whole.half_width[0] + whole.half_width[1]) / 2);
+}
+
+TEST_F(CurvesTest, BinWidthsOutsideTheirRangeAreRefused) {
+  PlotRequest request = Request({{Write("episodes.csv", kReport), ""}});
+  request.bin = 0;
+  EXPECT_THAT(ErrorOf(request), HasSubstr("bin 0: must be from 1"));
+  request.bin = 1;
+  request.max_points = 1;
+  EXPECT_THAT(ErrorOf(request), HasSubstr("max points 1: must be 0 (no limit) or from 2"));
+}
+
 TEST_F(CurvesTest, OtherColumnsAreChosenByName) {
   PlotRequest request = Request({{Write("episodes.csv", kReport), ""}});
   request.y = "episode_length";
@@ -186,9 +221,31 @@ TEST_F(CurvesTest, ScriptHasOneDatablockPerCurveWithXYAndForAnAggregateTheHalfWi
   EXPECT_THAT(script, Not(HasSubstr("$curve1 using 1:($2-$3)")));
   EXPECT_THAT(script, HasSubstr("title 'single'"));
   EXPECT_THAT(script, HasSubstr("title 'runs'"));
-  EXPECT_THAT(script, HasSubstr("set key bottom right title 'trailing average of 2'"));
+  // Rising curves: the key goes bottom right, boxed, where they are not.
+  EXPECT_THAT(script, HasSubstr("set key bottom right box lc rgb '#a0a0a0' title 'trailing average of 2'"));
+  // The band is outlined in its curve's colour; whole-number episodes are ticked as such.
+  EXPECT_THAT(script, HasSubstr("$curve2 using 1:($2+$3) with lines lw 0.6 lc rgb '#D55E00' notitle"));
+  EXPECT_THAT(script, HasSubstr("set style fill transparent solid 0.2 noborder"));
+  EXPECT_THAT(script, HasSubstr("set format x '%.0f'"));
   EXPECT_THAT(script, HasSubstr("set ylabel 'mean episode_return ± 95 % CI'"));
   EXPECT_THAT(script, HasSubstr("set output 'curve.svg'"));  // gnuplot runs in the output's folder
+}
+
+TEST_F(CurvesTest, TheKeyGoesWhereTheCurvesAreNotOrWhereTheAuthorSays) {
+  PlotRequest request = Request({{Write("episodes.csv", kReport), ""}});
+  request.y = "episode_length";  // 30, 20, 12, 10: falling
+  EXPECT_THAT(GnuplotScript(request, LoadCurves(request), OutputFormat::kSvg), HasSubstr("set key top right box"));
+  request.legend = "outside";
+  EXPECT_THAT(GnuplotScript(request, LoadCurves(request), OutputFormat::kSvg), HasSubstr("set key outside right top box"));
+  request.legend = "top-left";
+  EXPECT_THAT(GnuplotScript(request, LoadCurves(request), OutputFormat::kSvg), HasSubstr("set key top left box"));
+  request.legend = "none";
+  EXPECT_THAT(GnuplotScript(request, LoadCurves(request), OutputFormat::kSvg), HasSubstr("unset key"));
+  request.xlabel = "episode";
+  request.ylabel = "steps to the goal";
+  EXPECT_THAT(GnuplotScript(request, LoadCurves(request), OutputFormat::kSvg), HasSubstr("set ylabel 'steps to the goal'"));
+  request.band_alpha = 1.5;
+  EXPECT_THAT(ErrorOf(request), HasSubstr("band alpha 1.500000: must be from 0 (clear) to 1 (solid)"));
 }
 
 TEST_F(CurvesTest, ScriptQuotesUserTextSoItCannotEndTheCommand) {

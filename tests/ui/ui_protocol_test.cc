@@ -1,19 +1,29 @@
 // The rlbridge ui protocol (tools/ui/API.md) without a browser: an in-process UiServer on an
 // ephemeral port with a real ExperimentManager, driven by a Beast client (ui_client.h); and the
 // real `rlbridge ui` binary once, for its listening line.
+#include <array>
 #include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include <sys/socket.h>
+#include <sys/time.h>
+
+#include <utility>  // before Asio: Boost 1.74's awaitable.hpp uses std::exchange without it
+
+#include <boost/asio.hpp>
 #include <gtest/gtest.h>
 
 #include "core/experiment_runner.h"
 #include "core/registry.h"
+#include "core/runs/run_manifest.h"
 #include "tests/net/support/child_process.h"
 #include "tests/ui/ui_client.h"
 #include "tools/ui/access_token.h"
@@ -176,13 +186,136 @@ TEST_F(UiFixture, RunningExperimentStreamsStatsCurveAndFramesToASubscriber) {
   }
   EXPECT_EQ((*stats)["status"], "running");
   EXPECT_GT((*stats)["total_steps"], 0);
-  // The curve so far (its latest ManagerLimits::max_curve_points), one point per episode in order.
-  const json& points = (*first_curve)["points"];
-  ASSERT_FALSE(points.empty());
-  EXPECT_LE(points.size(), ManagerLimits{}.max_curve_points);
-  for (std::size_t i = 1; i < points.size(); ++i) ASSERT_EQ(points[i][0], points[i - 1][0].get<int>() + 1);
-  EXPECT_TRUE(points[0][1].is_number());
+  // The whole curve so far in bins [first, last, mean, min, max], consecutive from episode 1.
+  const json& bins = (*first_curve)["bins"];
+  ASSERT_FALSE(bins.empty());
+  EXPECT_LE(bins.size(), ManagerLimits{}.max_curve_bins);
+  EXPECT_EQ(bins[0][0], 1);
+  for (std::size_t i = 1; i < bins.size(); ++i) ASSERT_EQ(bins[i][0], bins[i - 1][1].get<int>() + 1);
+  EXPECT_TRUE(bins[0][2].is_number());
   EXPECT_TRUE((*frame)["svg"].get<std::string>().starts_with("<svg"));
+}
+
+// The bins of episodes.csv's returns computed here by plain chunking: k episodes per bin.
+std::vector<std::array<double, 5>> ChunkedReport(const std::filesystem::path& csv, std::int64_t k) {
+  std::ifstream file(csv);
+  std::string line;
+  std::getline(file, line);  // episode,episode_length,episode_return
+  std::vector<std::array<double, 5>> bins;
+  std::int64_t count = 0;
+  double sum = 0;
+  while (std::getline(file, line)) {
+    const double episode = std::stod(line.substr(0, line.find(',')));
+    const double value = std::stod(line.substr(line.rfind(',') + 1));
+    if (count % k == 0) bins.push_back({episode, episode, 0, value, value});
+    auto& bin = bins.back();
+    sum = (count % k == 0 ? 0 : sum) + value;
+    ++count;
+    const std::int64_t in_bin = (count - 1) % k + 1;
+    bin = {bin[0], episode, sum / static_cast<double>(in_bin), std::min(bin[3], value), std::max(bin[4], value)};
+  }
+  return bins;
+}
+
+TEST_F(UiFixture, AFastRunsCurveBinsEveryEpisodeAndALateClientGetsAllOfIt) {
+  StartServer();
+  const auto reply = Post(port_, "/api/experiments",
+                          R"({"agent":"q-learning","environment":"grid","seed":5,"parameters":{"experiment.episodes":"20000"}})");
+  ASSERT_EQ(reply.status, 201u) << reply.body;
+  const std::string id = reply.Json()["id"];
+  WebSocket first(port_);
+  // The run ends in about a second; the "experiments" message (greeting or broadcast) says when.
+  ASSERT_TRUE(first.ReadUntil([&](const json& m) {
+    if (m["type"] != "experiments") return false;
+    for (const json& e : m["experiments"])
+      if (e["id"] == id) return e["status"] == "completed";
+    return false;
+  }));
+  WebSocket late(port_);  // connects after the end: the greeting carries the whole curve
+  const auto curve = late.ReadUntil([&](const json& m) { return m["type"] == "curve" && m["id"] == id; });
+  ASSERT_TRUE(curve);
+  const std::int64_t episodes = (*curve)["episodes"], k = (*curve)["episodes_per_bin"];
+  const auto expected = ChunkedReport(out_ / id / "episodes.csv", k);
+  const json& bins = (*curve)["bins"];
+  ASSERT_EQ(bins.size(), expected.size());
+  EXPECT_LE(bins.size(), ManagerLimits{}.max_curve_bins);
+  EXPECT_EQ(bins.back()[1], episodes);
+  for (std::size_t j = 0; j < bins.size(); ++j)
+    for (std::size_t c = 0; c < 5; ++c) ASSERT_NEAR(bins[j][c].get<double>(), expected[j][c], 1e-9) << "bin " << j << " column " << c;
+}
+
+std::string ReadFile(const std::filesystem::path& path) {
+  std::ifstream file(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
+}
+
+TEST_F(UiFixture, TheRunRecordNamesTheRandomSeedAndItsRerunRepeatsTheReportByteForByte) {
+  StartServer();
+  WebSocket ws(port_);
+  const auto reply = Post(port_, "/api/experiments",
+                          R"({"agent":"q-learning","environment":"grid",)"
+                          R"("parameters":{"experiment.episodes":"300","agent.alpha":"0.2"}})");
+  ASSERT_EQ(reply.status, 201u) << reply.body;
+  const std::string id = reply.Json()["id"];
+  ASSERT_TRUE(ws.ReadUntil([&](const json& m) {
+    if (m["type"] != "experiments") return false;
+    for (const json& e : m["experiments"])
+      if (e["id"] == id) return e["status"] == "completed";
+    return false;
+  }));
+  json listed;
+  for (const json& e : Get(port_, "/api/experiments").Json())
+    if (e["id"] == id) listed = e;
+  const auto manifest = ReadManifest(out_ / id);
+  ASSERT_TRUE(manifest);
+  EXPECT_EQ(manifest->status, "complete");
+  EXPECT_EQ(manifest->agent, "q-learning");
+  EXPECT_EQ(manifest->environment, "grid");
+  EXPECT_EQ(manifest->parameters, (SweepParameters{{"experiment.episodes", "300"}, {"agent.alpha", "0.2"}}));
+  EXPECT_EQ(listed["seed"], std::to_string(manifest->seed));
+  EXPECT_LT(manifest->seed, std::uint64_t{1} << 53);
+  EXPECT_FALSE(manifest->start.empty());
+  EXPECT_FALSE(manifest->end.empty());
+  EXPECT_TRUE(manifest->changes.empty());
+  ASSERT_EQ(listed["rerun"], manifest->rerun);
+  ASSERT_TRUE(manifest->rerun.starts_with("rlbridge run ")) << manifest->rerun;
+
+  // The copied command, run by a shell as a user would, with this build's rlbridge.
+  rlbridge::testing::ChildProcess rerun({"/bin/sh", "-c", RLBRIDGE_BINARY + manifest->rerun.substr(8)});
+  const auto status = rerun.WaitForExit(std::chrono::seconds(60));
+  ASSERT_TRUE(status && WIFEXITED(*status) && WEXITSTATUS(*status) == 0) << manifest->rerun;
+  const std::string original = ReadFile(out_ / id / "episodes.csv");
+  EXPECT_GT(std::count(original.begin(), original.end(), '\n'), 300);
+  EXPECT_EQ(ReadFile(out_ / id / "rerun" / "episodes.csv"), original) << manifest->rerun;
+}
+
+TEST_F(UiFixture, TheRunRecordListsEveryChangeAndPresentationToggleWithItsStepAndEpisode) {
+  StartServer();
+  const std::string id = StartEndlessGrid();
+  ASSERT_EQ(Post(port_, "/api/experiments/" + id + "/parameters", R"({"path":"agent.epsilon","value":"0.05"})").status, 200u);
+  ASSERT_EQ(Post(port_, "/api/experiments/" + id + "/present", R"({"on":true})").status, 200u);
+  ASSERT_EQ(Post(port_, "/api/experiments/" + id + "/present", R"({"on":false})").status, 200u);
+  // A refused change is not a change.
+  ASSERT_EQ(Post(port_, "/api/experiments/" + id + "/parameters", R"({"path":"agent.epsilon","value":"7"})").status, 400u);
+  const auto running = ReadManifest(out_ / id);
+  ASSERT_TRUE(running);
+  EXPECT_EQ(running->status, "running");
+  ASSERT_EQ(Post(port_, "/api/experiments/" + id + "/stop", "").Json()["ended"], true);
+  const auto manifest = ReadManifest(out_ / id);
+  ASSERT_TRUE(manifest);
+  EXPECT_EQ(manifest->status, "stopped");
+  EXPECT_EQ(manifest->seed, 3u);
+  ASSERT_EQ(manifest->changes.size(), 3u);
+  EXPECT_EQ(manifest->changes[0].path, "agent.epsilon");
+  EXPECT_EQ(manifest->changes[0].value, "0.05");
+  EXPECT_EQ(manifest->changes[1].path, "experiment.presentation_steps");
+  EXPECT_EQ(manifest->changes[1].value, "1");
+  EXPECT_EQ(manifest->changes[2].value, "0");
+  for (std::size_t i = 1; i < manifest->changes.size(); ++i) {
+    EXPECT_GE(manifest->changes[i].step, manifest->changes[i - 1].step);
+    EXPECT_GE(manifest->changes[i].episode, manifest->changes[i - 1].episode);
+  }
+  EXPECT_FALSE(manifest->changes[0].time.empty());
 }
 
 TEST_F(UiFixture, FramesAreRenderedOnlyForSubscribedClients) {
@@ -261,7 +394,7 @@ TEST_F(UiFixture, StopKeepsTheReportWholeAndDownloadable) {
   StartServer();
   const std::string id = StartEndlessGrid();
   WebSocket ws(port_);
-  ASSERT_TRUE(ws.ReadUntil([&](const json& m) { return m["type"] == "curve" && m["points"].size() > 0; }));
+  ASSERT_TRUE(ws.ReadUntil([&](const json& m) { return m["type"] == "curve" && m["bins"].size() > 0; }));
   const auto stopped = Post(port_, "/api/experiments/" + id + "/stop", "");
   ASSERT_EQ(stopped.status, 200u);
   EXPECT_EQ(stopped.Json()["ended"], true);
@@ -294,7 +427,7 @@ TEST_F(UiFixture, PlotIsTheLearningCurveOfTheReportSoFar) {
   StartServer();
   const std::string id = StartEndlessGrid();
   WebSocket ws(port_);
-  ASSERT_TRUE(ws.ReadUntil([&](const json& m) { return m["type"] == "curve" && m["points"].size() > 1; }));
+  ASSERT_TRUE(ws.ReadUntil([&](const json& m) { return m["type"] == "curve" && m["episodes"] > 1; }));
   auto plot = Get(port_, "/api/experiments/" + id + "/plot.svg");
   ASSERT_EQ(plot.status, 200u) << plot.body;
   EXPECT_EQ(plot.headers["content-type"], "image/svg+xml");
@@ -374,7 +507,8 @@ TEST_F(UiFixture, BadWebSocketMessagesGetErrorsAndHugeOnesCloseTheConnection) {
   ws.TrySend(std::string(17 * 1024, 'x'));
   while (ws.Read()) {
   }
-  EXPECT_EQ(ws.close_code(), 1009);  // message too big
+  EXPECT_EQ(ws.close_code(), 1009);
+  EXPECT_EQ(ws.close_reason(), "message too big: at most 16384 bytes");
   WebSocket huge(port_);
   huge.TrySend(std::string(4 << 20, 'x'));  // the server may close while this is still being sent
   while (huge.Read()) {
@@ -421,6 +555,43 @@ TEST_F(UiFixture, ASlowClientLosesFramesButNeverStallsTheExperimentOrOthers) {
   ASSERT_TRUE(reader.ReadUntil([&](const json& m) { return m["type"] == "frame"; }));
 }
 
+TEST_F(UiFixture, WebSocketsCannotTakeTheSlotsThePageAndTheApiNeed) {
+  ServerOptions options;
+  options.limits.max_connections = 4;
+  options.limits.max_websockets = 2;
+  StartServer(options);
+  WebSocket first(port_), second(port_);
+  ASSERT_TRUE(second.ReadUntil([](const json& m) { return m["type"] == "experiments"; }));
+  EXPECT_ANY_THROW(WebSocket{port_});  // answered 503 "too many live pages"
+  const auto page = Get(port_, "/");
+  EXPECT_NE(page.status, 503u);
+  EXPECT_EQ(Get(port_, "/api/experiments").status, 200u);
+}
+
+TEST_F(UiFixture, ConnectionsThatSendNothingAreClosedSoTheyCannotLockThePageOut) {
+  ServerOptions options;
+  options.limits.max_connections = 3;
+  StartServer(options);
+  boost::asio::io_context io;
+  std::vector<boost::asio::ip::tcp::socket> idle;
+  for (int i = 0; i < 3; ++i) {
+    idle.emplace_back(io).connect({boost::asio::ip::make_address("127.0.0.1"), port_});
+    // Bounded: a server that never closed it fails the test after 20 s instead of hanging.
+    const timeval wait{20, 0};
+    ::setsockopt(idle.back().native_handle(), SOL_SOCKET, SO_RCVTIMEO, &wait, sizeof wait);
+  }
+  for (auto& socket : idle) {
+    char byte = 0;
+    boost::system::error_code error;
+    socket.read_some(boost::asio::buffer(&byte, 1), error);
+    EXPECT_EQ(error, boost::asio::error::eof) << error.message();  // closed by the server, not timed out here
+  }
+  // Closed on the server's side: the page gets in again.
+  unsigned status = 503;
+  for (int attempt = 0; attempt < 1000 && status == 503; ++attempt) status = Get(port_, "/api/experiments").status;
+  EXPECT_EQ(status, 200u);
+}
+
 TEST_F(UiFixture, ConnectionsOverTheLimitAreAnsweredAt503AndTheServerRecovers) {
   ServerOptions options;
   options.limits.max_connections = 3;
@@ -447,6 +618,64 @@ TEST_F(UiFixture, ExperimentLimitIsEnforcedWithAClearError) {
   const auto second = Post(port_, "/api/experiments", R"({"agent":"q-learning","environment":"grid"})");
   EXPECT_EQ(second.status, 409u);
   EXPECT_NE(second.Json()["error"].get<std::string>().find("limit 1"), std::string::npos);
+}
+
+TEST_F(UiFixture, AFinishedExperimentCanBeClosedItsFilesStayAndItsSlotIsFreeAgain) {
+  ManagerLimits limits;
+  limits.max_experiments = 1;
+  StartServer({}, limits);
+  const std::string id = StartEndlessGrid();
+  const auto running = Post(port_, "/api/experiments/" + id + "/close", "");
+  EXPECT_EQ(running.status, 409u);
+  EXPECT_NE(running.Json()["error"].get<std::string>().find("stop it before closing"), std::string::npos);
+  ASSERT_EQ(Post(port_, "/api/experiments/" + id + "/stop", "").Json()["ended"], true);
+  const auto full = Post(port_, "/api/experiments", R"({"agent":"q-learning","environment":"grid"})");
+  EXPECT_EQ(full.status, 409u);
+  EXPECT_NE(full.Json()["error"].get<std::string>().find("close a finished one"), std::string::npos);
+  ASSERT_EQ(Post(port_, "/api/experiments/" + id + "/close", "{}").status, 200u);
+  EXPECT_TRUE(Get(port_, "/api/experiments").Json().empty());
+  EXPECT_TRUE(std::filesystem::exists(out_ / id / "episodes.csv"));
+  EXPECT_TRUE(std::filesystem::exists(out_ / id / "manifest.json"));
+  EXPECT_EQ(Post(port_, "/api/experiments/" + id + "/close", "").status, 404u);
+  const auto next = Post(port_, "/api/experiments", R"({"agent":"q-learning","environment":"grid"})");
+  ASSERT_EQ(next.status, 201u) << next.body;
+  EXPECT_NE(next.Json()["id"], id);
+}
+
+TEST_F(UiFixture, AFinishedRunKeepsItsLastFrameForAClientThatSubscribesLater) {
+  StartServer();
+  WebSocket first(port_);
+  const auto reply = Post(port_, "/api/experiments",
+                          R"({"agent":"q-learning","environment":"grid","seed":2,"parameters":{"experiment.episodes":"20"}})");
+  ASSERT_EQ(reply.status, 201u) << reply.body;
+  const std::string id = reply.Json()["id"];
+  ASSERT_TRUE(first.ReadUntil([&](const json& m) {
+    if (m["type"] != "experiments") return false;
+    for (const json& e : m["experiments"])
+      if (e["id"] == id) return e["status"] == "completed";
+    return false;
+  }));
+  WebSocket later(port_);
+  later.Send(json{{"type", "subscribe"}, {"id", id}}.dump());
+  const auto frame = later.ReadUntil([&](const json& m) { return m["type"] == "frame" && m["id"] == id; });
+  ASSERT_TRUE(frame);
+  EXPECT_TRUE((*frame)["svg"].get<std::string>().starts_with("<svg"));
+}
+
+TEST(UiRestart, AServerRestartedOnTheSameFolderStartsAfterTheIdsAlreadyThere) {
+  const auto out = FreshFolder("restart");
+  const StartRequest grid{.agent = "q-learning", .environment = "grid", .problem_type = std::nullopt, .seed = 1,
+                          .parameters = {{"experiment.episodes", "5"}}};
+  for (const std::string expected : {"e1", "e2"}) {
+    ExperimentManager first(out, false);
+    EXPECT_EQ(first.Start(grid), expected);
+  }
+  std::filesystem::create_directories(out / "e9");       // an earlier server's folder, however it ended
+  std::filesystem::create_directories(out / "e10-old");  // not an id
+  ExperimentManager restarted(out, false);
+  EXPECT_EQ(restarted.Start(grid), "e10");
+  EXPECT_EQ(restarted.Start(grid), "e11");
+  std::filesystem::remove_all(out);
 }
 
 TEST_F(UiFixture, ForeignOriginsAndForeignHostNamesAreRefused) {
@@ -526,6 +755,23 @@ TEST(UiBinary, PrintsItsListeningLineAndAnswers) {
   const auto status = ui.WaitForExit(std::chrono::seconds(30));
   ASSERT_TRUE(status);
   EXPECT_TRUE(WIFEXITED(*status) && WEXITSTATUS(*status) == 0) << rlbridge::testing::DescribeWaitStatus(*status);
+  std::filesystem::remove_all(out);
+}
+
+TEST(UiBinary, BoundToEveryAddressItPrintsAnAddressABrowserCanOpen) {
+  const auto out = FreshFolder("wildcard");
+  rlbridge::testing::ChildProcess ui({RLBRIDGE_BINARY, "ui", "--host", "0.0.0.0", "--port", "0", "--out", out.string()});
+  const auto line = ui.WaitForLineStartingWith("rlbridge ui: listening on http://", std::chrono::seconds(30));
+  ASSERT_TRUE(line) << "no listening line";
+  EXPECT_EQ(line->find("0.0.0.0"), std::string::npos) << *line;
+  EXPECT_NE(line->find("?token="), std::string::npos) << *line;  // beyond loopback: the token
+  // The printed address answers (it is one of this machine's, or loopback when it has none).
+  const std::string host = line->substr(0, line->find(':'));
+  const auto port = static_cast<std::uint16_t>(std::stoi(line->substr(host.size() + 1)));
+  const std::string token = line->substr(line->find("?token=") + 7);
+  EXPECT_EQ(Get(port, "/api/components?token=" + token).status, 200u);
+  ui.Signal(SIGTERM);
+  EXPECT_TRUE(ui.WaitForExit(std::chrono::seconds(30)));
   std::filesystem::remove_all(out);
 }
 

@@ -1,6 +1,7 @@
 #include "tools/ui/experiment_manager.h"
 
 #include <algorithm>
+#include <random>
 #include <stop_token>
 #include <thread>
 
@@ -12,6 +13,46 @@
 #include "core/reporting/report_spec.h"
 
 namespace rlbridge::ui {
+namespace {
+
+// A seed a user can type back: below 2^53, so the page's numbers hold it exactly.
+std::uint64_t RandomSeed() {
+  std::random_device device;
+  const std::uint64_t bits = (std::uint64_t{device()} << 32) ^ device();
+  return bits & ((std::uint64_t{1} << 53) - 1);
+}
+
+// The manifest's words for how a run ended, as `rlbridge sweep` writes them.
+void RecordEnd(RunManifest& manifest, ExperimentStatus status, const std::string& error) {
+  manifest.status = status == ExperimentStatus::kCompleted ? "complete" : status == ExperimentStatus::kStopped ? "stopped" : "failed";
+  manifest.exit_status = status == ExperimentStatus::kCompleted ? 0 : status == ExperimentStatus::kStopped ? 130 : 1;
+  manifest.error = error;
+  manifest.end = UtcTimestamp();
+}
+
+// Best effort once the run is under way: a record that cannot be written is logged, the run goes on.
+void WriteRecord(const std::filesystem::path& folder, const RunManifest& manifest, const std::string& id) {
+  try {
+    WriteManifest(folder, manifest);
+  } catch (const std::exception& e) {
+    spdlog::warn("rlbridge ui: {}: {}", id, e.what());
+  }
+}
+
+// One past the highest N among out's eN folders (1 when there are none or out does not exist).
+int FirstFreeId(const std::filesystem::path& out) {
+  int highest = 0;
+  std::error_code error;
+  for (std::filesystem::directory_iterator entry(out, error), end; !error && entry != end; entry.increment(error)) {
+    const std::string name = entry->path().filename().string();
+    if (name.size() < 2 || name.size() > 10 || name[0] != 'e' || name.find_first_not_of("0123456789", 1) != std::string::npos)
+      continue;
+    highest = std::max(highest, std::stoi(name.substr(1)));
+  }
+  return highest + 1;
+}
+
+}  // namespace
 
 std::string_view StatusName(ExperimentStatus status) {
   switch (status) {
@@ -29,6 +70,8 @@ struct ExperimentManager::Live {
   std::string environment;
   std::string problem_type;
   std::filesystem::path report_path;
+  std::filesystem::path folder;
+  std::uint64_t seed = 0;
   std::unique_ptr<ExperimentRunner> runner;
   std::unique_ptr<CsvReport> report;
   FrameRenderer renderer;
@@ -45,9 +88,8 @@ struct ExperimentManager::Live {
 
   mutable std::mutex mutex;  // guards the rest
   std::string error;
-  // The latest max_curve_points points as a ring: point n (from 0) is at n % capacity.
-  std::vector<std::pair<std::int64_t, double>> curve;
-  std::size_t curve_points = 0;  // points ever added
+  RunManifest manifest;  // the run record, written again on each change and at the end
+  std::optional<CurveBins> curve;  // made at the start, so adding a point never allocates
   std::string frame;
   std::uint64_t frame_number = 0;
   std::condition_variable ended;  // notified once status leaves kRunning
@@ -83,12 +125,11 @@ class ExperimentManager::LiveObserver final : public ExperimentObserver {
     const auto episode_return = episode_return_->read();
     if (!episode || !episode_return) return;
     std::lock_guard lock(live_.mutex);
-    live_.curve[live_.curve_points % live_.curve.size()] = {static_cast<std::int64_t>(*episode), *episode_return};
-    ++live_.curve_points;
+    live_.curve->Add(*episode, *episode_return);
   }
 
- private:
   void RenderFrame() {
+    if (!renderer_) return;
     std::optional<std::string> svg = renderer_(*live_.runner, live_.presenting.load(std::memory_order_relaxed));
     if (!svg) return;
     std::lock_guard lock(live_.mutex);
@@ -96,6 +137,7 @@ class ExperimentManager::LiveObserver final : public ExperimentObserver {
     ++live_.frame_number;
   }
 
+ private:
   Live& live_;
   const FrameRenderer& renderer_;
   const ReportedValue* episode_;
@@ -105,14 +147,14 @@ class ExperimentManager::LiveObserver final : public ExperimentObserver {
 };
 
 ExperimentManager::ExperimentManager(std::filesystem::path out, bool overwrite, ManagerLimits limits,
-                                     FrameRendererFactory renderers, ExtraObserverMaker extra_observer)
+                                     FrameRendererFactory renderers, ExtraObserverMaker extra_observer,
+                                     SweepIdentity identity)
     : out_(std::move(out)),
       overwrite_(overwrite),
       limits_(limits),
       renderers_(std::move(renderers)),
-      extra_observer_(std::move(extra_observer)) {
-  limits_.max_curve_points = std::max<std::size_t>(limits_.max_curve_points, 1);
-}
+      extra_observer_(std::move(extra_observer)),
+      identity_(std::move(identity)) {}
 
 ExperimentManager::~ExperimentManager() {
   std::lock_guard lock(mutex_);
@@ -128,17 +170,19 @@ std::string ExperimentManager::Start(const StartRequest& request) {
   if (experiments_.size() >= limits_.max_experiments)
     throw ManagerError(ManagerError::Kind::kConflict,
                        "already " + std::to_string(experiments_.size()) + " experiments (limit " +
-                           std::to_string(limits_.max_experiments) + "); restart rlbridge ui for more");
+                           std::to_string(limits_.max_experiments) + "); close a finished one for more");
   if (running >= limits_.max_running)
     throw ManagerError(ManagerError::Kind::kConflict, std::to_string(running) + " experiments running (limit " +
                                                            std::to_string(limits_.max_running) +
                                                            "); stop one or wait for one to finish");
 
+  if (next_id_ == 0) next_id_ = FirstFreeId(out_);
   auto live = std::make_unique<Live>();
   live->id = "e" + std::to_string(next_id_);
+  live->seed = request.seed.value_or(RandomSeed());
   try {
     live->runner = MakeExperiment(request.agent, request.environment,
-                                  {.seed = request.seed, .parameters = request.parameters, .problem_type = request.problem_type});
+                                  {.seed = live->seed, .parameters = request.parameters, .problem_type = request.problem_type});
   } catch (const std::invalid_argument& e) {  // ParameterError too
     throw ManagerError(ManagerError::Kind::kBadRequest, e.what());
   }
@@ -148,6 +192,7 @@ std::string ExperimentManager::Start(const StartRequest& request) {
 
   const ReportSpec spec = DefaultReportSpec();
   const std::filesystem::path folder = out_ / live->id;
+  live->folder = folder;
   live->report_path = folder / spec.file;
   if (!overwrite_ && std::filesystem::exists(live->report_path))
     throw ManagerError(ManagerError::Kind::kConflict, live->report_path.string() +
@@ -163,8 +208,29 @@ std::string ExperimentManager::Start(const StartRequest& request) {
   } catch (const std::exception& e) {
     throw ManagerError(ManagerError::Kind::kConflict, e.what());
   }
+  RunManifest& manifest = live->manifest;
+  manifest.status = "running";
+  manifest.exit_status = 0;
+  manifest.agent = live->agent;
+  manifest.environment = live->environment;
+  manifest.parameters = request.parameters;
+  manifest.seed = live->seed;
+  manifest.version = identity_.version;
+  manifest.commit = identity_.commit;
+  manifest.host = identity_.host;
+  manifest.start = UtcTimestamp();
+  // The same agent, environment, parameters and seed: `rlbridge run` writes the same report.
+  manifest.rerun = "rlbridge run --agent " + ShellWord(live->agent) + " --env " + ShellWord(live->environment);
+  if (request.problem_type) manifest.rerun += " --problem-type " + ShellWord(live->problem_type);
+  for (const auto& [path, value] : request.parameters) manifest.rerun += " --param " + ShellWord(path + "=" + value);
+  manifest.rerun += " --seed " + std::to_string(live->seed) + " --out " + ShellWord((folder / "rerun").string());
+  try {
+    WriteManifest(folder, manifest);
+  } catch (const std::exception& e) {
+    throw ManagerError(ManagerError::Kind::kConflict, e.what());
+  }
   if (renderers_) live->renderer = renderers_();
-  live->curve.resize(limits_.max_curve_points);
+  live->curve.emplace(limits_.max_curve_bins);
   live->observer = std::make_unique<LiveObserver>(*live, live->renderer);
   if (extra_observer_) live->extra_observer = extra_observer_(*live->runner);
 
@@ -179,12 +245,23 @@ std::string ExperimentManager::Start(const StartRequest& request) {
       result.outcome = RunResult::Outcome::kFailed;
       result.error = e.what();
     }
+    // The last state stays on the card of a finished run (a page that opens later sees it too).
+    if (result.outcome != RunResult::Outcome::kFailed) {
+      try {
+        started.observer->RenderFrame();
+      } catch (const std::exception& e) {
+        spdlog::warn("rlbridge ui: {}: no last frame: {}", started.id, e.what());
+      }
+    }
     {
+      const ExperimentStatus status = result.outcome == RunResult::Outcome::kCompleted ? ExperimentStatus::kCompleted
+                                      : result.outcome == RunResult::Outcome::kStopped ? ExperimentStatus::kStopped
+                                                                                       : ExperimentStatus::kFailed;
       std::lock_guard lock(started.mutex);
       started.error = result.error;
-      started.status.store(result.outcome == RunResult::Outcome::kCompleted ? ExperimentStatus::kCompleted
-                           : result.outcome == RunResult::Outcome::kStopped ? ExperimentStatus::kStopped
-                                                                            : ExperimentStatus::kFailed);
+      RecordEnd(started.manifest, status, result.error);
+      WriteRecord(started.folder, started.manifest, started.id);
+      started.status.store(status);
     }
     started.ended.notify_all();
     if (result.outcome == RunResult::Outcome::kFailed) spdlog::warn("rlbridge ui: {} failed: {}", started.id, result.error);
@@ -211,6 +288,10 @@ void ExperimentManager::ChangeParameter(const std::string& id, const std::string
   } catch (const std::invalid_argument& e) {
     throw ManagerError(ManagerError::Kind::kBadRequest, e.what());
   }
+  std::lock_guard lock(live.mutex);
+  live.manifest.changes.push_back({live.total_steps.load(std::memory_order_relaxed), live.episode.load(std::memory_order_relaxed),
+                                   path, value, UtcTimestamp()});
+  WriteRecord(live.folder, live.manifest, live.id);
 }
 
 void ExperimentManager::Present(const std::string& id, bool on) {
@@ -223,6 +304,20 @@ bool ExperimentManager::Stop(const std::string& id, std::chrono::milliseconds wa
   live.stop.request_stop();
   std::unique_lock lock(live.mutex);
   return live.ended.wait_for(lock, wait, [&] { return live.status.load() != ExperimentStatus::kRunning; });
+}
+
+void ExperimentManager::Close(const std::string& id) {
+  std::unique_ptr<Live> closed;
+  {
+    std::lock_guard lock(mutex_);
+    const auto found = std::find_if(experiments_.begin(), experiments_.end(), [&](const auto& live) { return live->id == id; });
+    if (found == experiments_.end()) throw ManagerError(ManagerError::Kind::kNotFound, "no experiment '" + id + "'");
+    if ((*found)->status.load() == ExperimentStatus::kRunning)
+      throw ManagerError(ManagerError::Kind::kConflict, "experiment " + id + " is running; stop it before closing it");
+    closed = std::move(*found);
+    experiments_.erase(found);
+  }
+  // Its thread has ended (the status left kRunning as its last act); joined here, outside the lock.
 }
 
 void ExperimentManager::SetWatched(const std::string& id, bool watched) { Find(id).watched.store(watched); }
@@ -248,24 +343,27 @@ ExperimentView ExperimentManager::View(const std::string& id) const {
                       {},
                       live.episode.load(std::memory_order_relaxed),
                       live.total_steps.load(std::memory_order_relaxed),
-                      live.presenting.load()};
+                      live.presenting.load(),
+                      live.seed,
+                      {}};
   std::lock_guard lock(live.mutex);
   view.error = live.error;
+  view.rerun = live.manifest.rerun;
   return view;
 }
 
 std::filesystem::path ExperimentManager::ReportPath(const std::string& id) const { return Find(id).report_path; }
 
-std::vector<std::pair<std::int64_t, double>> ExperimentManager::CurveSince(const std::string& id, std::size_t from,
-                                                                           std::size_t& next) const {
+CurveBins ExperimentManager::Curve(const std::string& id) const {
   const Live& live = Find(id);
   std::lock_guard lock(live.mutex);
-  const std::size_t capacity = live.curve.size();
-  next = live.curve_points;
-  const std::size_t oldest_kept = next > capacity ? next - capacity : 0;
-  std::vector<std::pair<std::int64_t, double>> points;
-  for (std::size_t n = std::max(from, oldest_kept); n < next; ++n) points.push_back(live.curve[n % capacity]);
-  return points;
+  return *live.curve;
+}
+
+std::int64_t ExperimentManager::CurveEpisodes(const std::string& id) const {
+  const Live& live = Find(id);
+  std::lock_guard lock(live.mutex);
+  return live.curve->points();
 }
 
 std::optional<std::string> ExperimentManager::FrameNewerThan(const std::string& id, std::uint64_t& seen) const {

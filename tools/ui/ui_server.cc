@@ -21,7 +21,9 @@
 #include <chrono>
 #include <csignal>
 #include <deque>
+#include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string_view>
@@ -44,6 +46,9 @@ using boost::system::error_code;
 
 constexpr auto kTickInterval = std::chrono::milliseconds(100);
 constexpr auto kHttpIdleTimeout = std::chrono::seconds(30);
+// A new connection must send its first request's header within this: one that sends nothing only
+// holds a slot this long (a browser sends at once).
+constexpr auto kFirstRequestDeadline = std::chrono::seconds(3);
 constexpr std::string_view kTokenCookie = "rlbridge_token";
 
 std::string_view View(beast::string_view text) { return {text.data(), text.size()}; }
@@ -141,7 +146,7 @@ struct WebSocketClient {
   };
 
   WebSocketClient(tcp::socket socket, std::size_t max_queued)
-      : stream(std::move(socket)), wake(stream.get_executor()), max_queued(max_queued) {}
+      : stream(std::move(socket)), wake(stream.get_executor()), writer_done(stream.get_executor()), max_queued(max_queued) {}
 
   void Enqueue(const std::string& text, const std::string& latest_of = {}) {
     if (closed) return;
@@ -166,6 +171,11 @@ struct WebSocketClient {
 
   websocket::stream<beast::tcp_stream> stream;
   asio::steady_timer wake;
+  // A close the reader asks for is sent by the writer (Beast allows one write at a time), which
+  // then ends and cancels writer_done.
+  std::optional<websocket::close_reason> close_with;
+  asio::steady_timer writer_done;
+  bool writer_ended = false;
   std::deque<Outgoing> queue;
   std::set<std::string> subscriptions;
   std::size_t max_queued;
@@ -337,14 +347,33 @@ class UiServer::Impl final : public Publisher {
 
   awaitable<void> ServeConnection(tcp::socket socket) {
     ConnectionCount counted(connections_);
+    // Per source address beyond loopback (the page's own machine is not limited): one machine
+    // on the network cannot take every slot.
+    error_code peer_error;
+    const auto peer = socket.remote_endpoint(peer_error).address();
+    const bool limited_source = !peer_error && !peer.is_loopback();
+    const std::string source = limited_source ? peer.to_string() : std::string();
+    if (limited_source) ++per_source_[source];
+    struct SourceCount {
+      std::map<std::string, std::size_t>& counts;
+      const std::string& source;
+      ~SourceCount() {
+        if (!source.empty() && --counts[source] == 0) counts.erase(source);
+      }
+    } source_counted{per_source_, source};
     beast::tcp_stream stream(std::move(socket));
-    if (connections_ > options_.limits.max_connections) {
+    const bool source_over = limited_source && per_source_[source] > options_.limits.max_connections_per_source;
+    if (connections_ > options_.limits.max_connections || source_over) {
       // Answered before reading anything, so idle connections over the limit hold nothing for long.
       Request minimal;
       minimal.version(11);
       Response response = MakeResponse(minimal, 503, "application/json",
-                                       ErrorJson("too many connections (limit " +
-                                                 std::to_string(options_.limits.max_connections) + "); close other tabs"));
+                                       ErrorJson(source_over ? "too many connections from " + source + " (limit " +
+                                                                   std::to_string(options_.limits.max_connections_per_source) +
+                                                                   " per address); close other tabs"
+                                                             : "too many connections (limit " +
+                                                                   std::to_string(options_.limits.max_connections) +
+                                                                   "); close other tabs"));
       response.keep_alive(false);
       stream.expires_after(std::chrono::seconds(5));
       error_code error;
@@ -353,11 +382,11 @@ class UiServer::Impl final : public Publisher {
       co_return;
     }
     beast::flat_buffer buffer;
-    for (;;) {
+    for (bool first = true;; first = false) {
       http::request_parser<http::string_body> parser;
       parser.header_limit(static_cast<std::uint32_t>(options_.limits.max_header_bytes));
       parser.body_limit(options_.limits.max_body_bytes);
-      stream.expires_after(kHttpIdleTimeout);
+      stream.expires_after(first ? kFirstRequestDeadline : kHttpIdleTimeout);
       error_code error;
       co_await http::async_read(stream, buffer, parser, asio::redirect_error(use_awaitable, error));
       if (error == http::error::end_of_stream || error == asio::error::operation_aborted ||
@@ -387,11 +416,19 @@ class UiServer::Impl final : public Publisher {
       if (auto denial = Denial(request, access)) {
         response = std::move(denial);
       } else if (websocket::is_upgrade(request)) {
-        if (target.path == "/ws") {
+        if (target.path == "/ws" && websockets_ >= options_.limits.max_websockets) {
+          // WebSockets stay long; capped below max_connections, so pages and API calls always get in.
+          response = MakeResponse(request, 503, "application/json",
+                                  ErrorJson("too many live pages (limit " + std::to_string(options_.limits.max_websockets) +
+                                            " WebSocket connections); close other tabs"));
+          response->keep_alive(false);
+        } else if (target.path == "/ws") {
+          ConnectionCount live(websockets_);
           co_await ServeWebSocket(stream.release_socket(), std::move(request));
           co_return;
+        } else {
+          response = MakeResponse(request, 404, "application/json", ErrorJson("the WebSocket is at /ws"));
         }
-        response = MakeResponse(request, 404, "application/json", ErrorJson("the WebSocket is at /ws"));
       } else {
         response = Answer(request, target);
         if (request.method() == http::verb::head) {  // the GET's headers, no body
@@ -413,7 +450,11 @@ class UiServer::Impl final : public Publisher {
   awaitable<void> ServeWebSocket(tcp::socket socket, Request request) {
     auto client = std::make_shared<WebSocketClient>(std::move(socket), options_.limits.max_queued_messages);
     client->stream.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
-    client->stream.read_message_max(options_.limits.max_websocket_message_bytes);
+    // The limit is checked here as a message arrives in pieces, not by Beast's read_message_max:
+    // Beast closes an oversized message with a bare 1009 (and a full read buffer fails the stream),
+    // while this closes it with 1009 and its reason (API.md). The buffer never holds more than the
+    // limit plus one piece, whatever a frame header claims.
+    client->stream.read_message_max(std::numeric_limits<std::size_t>::max());
     error_code error;
     co_await client->stream.async_accept(request, asio::redirect_error(use_awaitable, error));
     if (error) co_return;
@@ -421,10 +462,23 @@ class UiServer::Impl final : public Publisher {
     for (const std::string& message : backend_.Greeting()) client->Enqueue(message);
     asio::co_spawn(io_, WriteQueue(client), asio::detached);
 
+    constexpr std::size_t kReadPiece = 4096;
+    const std::size_t limit = options_.limits.max_websocket_message_bytes;
     beast::flat_buffer buffer;
     for (;;) {
-      co_await client->stream.async_read(buffer, asio::redirect_error(use_awaitable, error));
-      if (error) break;  // closed, timed out, or over read_message_max (Beast closes with 1009)
+      co_await client->stream.async_read_some(buffer, kReadPiece, asio::redirect_error(use_awaitable, error));
+      if (error) break;  // closed or timed out
+      if (buffer.size() > limit) {
+        client->close_with = websocket::close_reason(websocket::close_code::too_big,
+                                                     "message too big: at most " + std::to_string(limit) + " bytes");
+        client->wake.cancel();
+        if (!client->writer_ended) {
+          client->writer_done.expires_at(asio::steady_timer::time_point::max());
+          co_await client->writer_done.async_wait(asio::redirect_error(use_awaitable, error));
+        }
+        break;
+      }
+      if (!client->stream.is_message_done()) continue;
       const std::string text = beast::buffers_to_string(buffer.data());
       buffer.consume(buffer.size());
       HandleClientMessage(*client, text);
@@ -439,6 +493,10 @@ class UiServer::Impl final : public Publisher {
   awaitable<void> WriteQueue(std::shared_ptr<WebSocketClient> client) {
     while (!client->closed) {
       error_code error;
+      if (client->close_with) {
+        co_await client->stream.async_close(*client->close_with, asio::redirect_error(use_awaitable, error));
+        break;
+      }
       if (client->queue.empty()) {
         client->wake.expires_at(asio::steady_timer::time_point::max());
         co_await client->wake.async_wait(asio::redirect_error(use_awaitable, error));
@@ -453,6 +511,8 @@ class UiServer::Impl final : public Publisher {
         break;
       }
     }
+    client->writer_ended = true;
+    client->writer_done.cancel();
   }
 
   void HandleClientMessage(WebSocketClient& client, const std::string& text) {
@@ -494,6 +554,8 @@ class UiServer::Impl final : public Publisher {
   ServerOptions options_;
   Backend& backend_;
   std::size_t connections_ = 0;  // before io_: coroutine frames destroyed with io_ still count down
+  std::size_t websockets_ = 0;
+  std::map<std::string, std::size_t> per_source_;  // open connections per non-loopback address
   asio::io_context io_;
   tcp::acceptor acceptor_;
   asio::steady_timer tick_timer_;

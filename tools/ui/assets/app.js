@@ -96,7 +96,13 @@ async function fillAgents() {
   fillParameters();
 }
 
+// The form is rebuilt for each pick; what the user typed stays wherever the same parameter is
+// still there (the environment's and experiment's fields when only the agent changes, and so on).
 function fillParameters() {
+  const edited = new Map();
+  for (const group of state.groups)
+    for (const editor of group.editors)
+      if (!editor.isDefault()) edited.set(`${group.owner}|${editor.path}`, editor.value());
   const environment = selectedEnvironment();
   const agent = selectedAgent();
   byId('agent-help').textContent = agent ? agent.description || '' : 'no agent fits this environment';
@@ -106,6 +112,14 @@ function fillParameters() {
     createEditorGroup(`Agent: ${agent ? agent.name : '–'}`, 'agent', agent ? agent.parameters : []),
     createEditorGroup('Experiment', 'experiment', state.components.experiment.parameters),
   ];
+  const owners = [environment && key(environment), agent && key(agent), 'experiment'];
+  state.groups.forEach((group, i) => {
+    group.owner = owners[i];
+    for (const editor of group.editors) {
+      const text = edited.get(`${group.owner}|${editor.path}`);
+      if (text !== undefined) editor.restore(text);
+    }
+  });
   parameterBox.replaceChildren(...state.groups.map((g) => g.fieldset));
 }
 
@@ -134,8 +148,13 @@ async function startExperiment(event) {
     state.started.set(id, environment.problem_type);
     say(`started ${id}: ${agent.name} on ${environment.name}`, 'ok');
     await refreshExperiments();
+    // The new card may be below the fold, where it would get no frames: bring it on screen.
+    const card = state.cards.get(id);
+    if (card) card.root.scrollIntoView({ block: 'nearest' });
   } catch (error) {
     say(error instanceof ServerError ? error.message : `request failed: ${error.message}`, 'error');
+    // Where the user looks: the refusal beside the Start button, not somewhere below the fold.
+    byId('form-message').scrollIntoView({ block: 'nearest' });
   } finally {
     button.disabled = false;
   }
@@ -164,6 +183,13 @@ function changeableParameters(experiment) {
 }
 
 function showExperiments(experiments) {
+  // The list is whole: a card whose experiment is not in it was closed.
+  const listed = new Set(experiments.map((experiment) => experiment.id));
+  for (const [id, card] of state.cards) {
+    if (listed.has(id)) continue;
+    card.remove();
+    state.cards.delete(id);
+  }
   for (const experiment of experiments) {
     const card = state.cards.get(experiment.id);
     if (card) {
