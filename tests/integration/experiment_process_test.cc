@@ -1,7 +1,11 @@
 // `rlbridge experiment` as a user runs it against a real core with served components: stopped by
 // Ctrl-C or SIGTERM it ends between episodes with whole rows and 130 / 143, and a rerun in the same
 // folder writes a new folder and leaves the first run's report as it was.
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <csignal>
@@ -143,6 +147,49 @@ TEST_F(ExperimentProcessTest, TotalStepsEndsTheRunAsInRunCuttingTheLastEpisode) 
     total += length;
   }
   EXPECT_EQ(total, 7);
+}
+
+// A core that accepts the experiment and then never answers (a session stuck on its agent, the
+// core_syscalls.sh hang): SIGTERM must still end the experiment, not wait for a reply forever.
+TEST(ExperimentProcessStuckCoreTest, SigtermEndsAnExperimentWaitingForAReplyThatNeverComes) {
+  const int listener = ::socket(AF_INET, SOCK_STREAM, 0);
+  ASSERT_GE(listener, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  address.sin_port = 0;
+  ASSERT_EQ(::bind(listener, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
+  ASSERT_EQ(::listen(listener, 1), 0);
+  socklen_t length = sizeof address;
+  ASSERT_EQ(::getsockname(listener, reinterpret_cast<sockaddr*>(&address), &length), 0);
+  const fs::path out = fs::path(::testing::TempDir()) / "rlbridge-experiment-stuck-core";
+  fs::remove_all(out);
+
+  ChildProcess experiment({RlbridgeBinary(), "experiment", "--port", std::to_string(ntohs(address.sin_port)),
+                           "--out", out.string()});
+  // Readiness: the handshake (8 bytes) and kRLInit (8 bytes) have arrived, so the experiment now
+  // waits for the reply to kRLInit, which this core never sends.
+  pollfd waiting{.fd = listener, .events = POLLIN, .revents = 0};
+  ASSERT_EQ(::poll(&waiting, 1, static_cast<int>(std::chrono::milliseconds(kWait).count())), 1) << "no connection";
+  const int connection = ::accept(listener, nullptr, nullptr);
+  ASSERT_GE(connection, 0);
+  std::size_t received = 0;
+  char bytes[64];
+  while (received < 16) {
+    pollfd readable{.fd = connection, .events = POLLIN, .revents = 0};
+    ASSERT_EQ(::poll(&readable, 1, static_cast<int>(std::chrono::milliseconds(kWait).count())), 1) << "no kRLInit";
+    const ssize_t got = ::read(connection, bytes, sizeof bytes);
+    ASSERT_GT(got, 0) << "the experiment closed before sending kRLInit";
+    received += static_cast<std::size_t>(got);
+  }
+
+  experiment.Signal(SIGTERM);
+  const std::optional<int> status = experiment.WaitForExit(std::chrono::seconds(10));
+  ::close(connection);
+  ::close(listener);
+  fs::remove_all(out);
+  ASSERT_TRUE(status && WIFEXITED(*status)) << (status ? DescribeWaitStatus(*status) : "still running 10 s after SIGTERM");
+  EXPECT_EQ(WEXITSTATUS(*status), 143);
 }
 
 }  // namespace rlbridge::testing
