@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -24,6 +25,10 @@ struct ConnectionOptions {
   std::chrono::milliseconds max_connect_wait{30'000};
   // How long to wait for each frame from the core; nullopt = forever, as the reference does.
   std::optional<std::chrono::milliseconds> reply_timeout;
+  // Asked before each wait for a frame and whenever a signal interrupts it; true throws
+  // ClientError{kStopped}. Without it a stop signal (its handler only records it) cannot end a
+  // wait for a reply that never comes: the socket read would resume and block forever.
+  std::function<bool()> stop_requested;
   wire::Limits limits;
 
   // Defaults overridden by RLGLUE_HOST and RLGLUE_PORT when they are set (an unparsable or

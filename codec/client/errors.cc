@@ -10,6 +10,7 @@ std::string_view ErrorKindName(ErrorKind kind) {
     case ErrorKind::kProtocol: return "protocol error";
     case ErrorKind::kUnexpectedReply: return "unexpected reply";
     case ErrorKind::kIo: return "i/o error";
+    case ErrorKind::kStopped: return "stopped";
   }
   return "unknown";
 }

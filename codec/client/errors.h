@@ -16,6 +16,7 @@ enum class ErrorKind : std::uint8_t {
   kProtocol,         // the bytes from the core do not decode (wire::Error)
   kUnexpectedReply,  // a well-formed reply with another code than the request's
   kIo,               // a socket error other than EOF (reset, broken pipe, ...)
+  kStopped,          // ConnectionOptions::stop_requested said stop while we waited for a frame
 };
 
 std::string_view ErrorKindName(ErrorKind kind);

@@ -3,6 +3,8 @@
 #include <poll.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <thread>
 
 #include <boost/asio/connect.hpp>
@@ -58,6 +60,7 @@ Transport Transport::Connect(const ConnectionOptions& options, wire::Role role) 
   Transport transport;
   transport.socket_ = std::make_unique<Socket>();
   transport.reply_timeout_ = options.reply_timeout;
+  transport.stop_requested_ = options.stop_requested;
   transport.description_ = Describe(options, role);
   tcp::socket& socket = transport.socket_->socket;
 
@@ -110,14 +113,31 @@ void Transport::Send(std::span<const std::uint8_t> frame) {
 
 std::size_t Transport::ReadSome(std::span<std::uint8_t> into, std::string_view awaiting) {
   if (!is_open()) throw ClientError(ErrorKind::kIo, description_ + ": receive on a closed connection");
-  if (reply_timeout_) {
+  if (reply_timeout_ || stop_requested_) {
     // poll() rather than an async read with a timer: the connection stays a plain blocking
-    // socket, and the deadline costs one syscall per read only when it is asked for.
+    // socket, and the wait costs one syscall per read only when a deadline or a stop is asked for.
+    // poll() is never restarted after a signal handler (signal(7)), even under SA_RESTART, which
+    // Asio's blocking read_some would retry forever; so a stop signal ends the wait here.
+    const auto throw_if_stopped = [&] {
+      if (stop_requested_ && stop_requested_()) {
+        throw ClientError(ErrorKind::kStopped, description_ + ": stopped while waiting for " + std::string(awaiting));
+      }
+    };
+    throw_if_stopped();
     pollfd descriptor{.fd = socket_->socket.native_handle(), .events = POLLIN, .revents = 0};
-    const int ready = ::poll(&descriptor, 1, static_cast<int>(reply_timeout_->count()));
-    if (ready == 0) {
-      throw ClientError(ErrorKind::kTimeout, description_ + ": no " + std::string(awaiting) + " within " +
-                                                 std::to_string(reply_timeout_->count()) + " ms");
+    for (;;) {
+      // After an interruption the deadline starts again: a signal that is not a stop is rare.
+      const int ready = ::poll(&descriptor, 1, reply_timeout_ ? static_cast<int>(reply_timeout_->count()) : -1);
+      if (ready > 0) break;
+      if (ready == 0) {
+        throw ClientError(ErrorKind::kTimeout, description_ + ": no " + std::string(awaiting) + " within " +
+                                                   std::to_string(reply_timeout_->count()) + " ms");
+      }
+      if (errno != EINTR) {
+        throw ClientError(ErrorKind::kIo, description_ + ": waiting for " + std::string(awaiting) +
+                                              " failed: " + std::strerror(errno));
+      }
+      throw_if_stopped();
     }
   }
   boost::system::error_code error;

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -48,7 +49,8 @@ class Transport {
  private:
   struct Socket;
 
-  // Reads what has arrived (waiting up to reply_timeout_) into `into`; 0 means EOF.
+  // Reads what has arrived (waiting up to reply_timeout_, or until stop_requested_ says stop when a
+  // signal interrupts the wait) into `into`; 0 means EOF.
   std::size_t ReadSome(std::span<std::uint8_t> into, std::string_view awaiting);
   [[noreturn]] void ThrowDecodeError(const wire::Error& error, std::string_view awaiting) const;
   [[noreturn]] void ThrowPeerClosed(std::string_view awaiting, const wire::Error* truncated) const;
@@ -59,6 +61,7 @@ class Transport {
 
   std::unique_ptr<Socket> socket_;
   std::optional<std::chrono::milliseconds> reply_timeout_;
+  std::function<bool()> stop_requested_;
   std::string description_;
 };
 

@@ -295,6 +295,9 @@ int RunExperiment(const ExperimentFlags& flags, const CLI::App& command) {
   try {
     const Limits limits = LimitsFrom(flags, command);
     options = ConnectionOptionsFrom(flags.connection);
+    // A stop signal only records itself (stop_signals.h); this lets it end a wait for a reply that
+    // never comes (a core stuck on its agent) instead of being noticed only after that reply.
+    options.stop_requested = [] { return ReceivedStopSignal() != 0; };
     program.emplace(flags, limits, options);
     program->AddReports();
   } catch (const std::exception& error) {
@@ -306,12 +309,16 @@ int RunExperiment(const ExperimentFlags& flags, const CLI::App& command) {
   try {
     program->Run();
   } catch (const client::ClientError& error) {
-    if (error.kind() == client::ErrorKind::kConnectFailed) {
-      std::cerr << "rlbridge experiment: cannot reach an RL-Glue core at " << options.Endpoint() << ": " << error.what() << "\n";
-    } else {
-      std::cerr << "rlbridge experiment: " << error.what() << "; rows written so far are kept\n";
+    if (error.kind() != client::ErrorKind::kStopped) {
+      if (error.kind() == client::ErrorKind::kConnectFailed) {
+        std::cerr << "rlbridge experiment: cannot reach an RL-Glue core at " << options.Endpoint() << ": " << error.what() << "\n";
+      } else {
+        std::cerr << "rlbridge experiment: " << error.what() << "; rows written so far are kept\n";
+      }
+      return kExitFailed;
     }
-    return kExitFailed;
+    // Stopped inside a request whose reply never came: that episode has no end to report.
+    spdlog::debug("rlbridge experiment: {}", error.what());
   } catch (const std::exception& error) {  // a report file that cannot be written
     std::cerr << "rlbridge experiment: " << error.what() << "\n";
     return kExitFailed;
