@@ -294,7 +294,7 @@ Report RunAgentBattery(ProbeLink& link, const BatteryOptions& options) {
   const std::vector<Check> checks = AgentChecks(probe, session, options.widen_extremes);
   session.set_current_check("handshake");
   if (!CheckHandshake(link, wire::Role::kAgent, options.accept_timeout, report)) session.Break("no agent session");
-  RunChecks(session, checks, report, {wire::Role::kAgent, options.reconnect_timeout});
+  RunChecks(session, checks, report);
   return report;
 }
 

@@ -15,10 +15,8 @@
 //    the connection is how a component refuses one: REFUSED, not a failure. A wrong reply, bytes
 //    that do not decode, or a silence still FAIL.
 //  * The probes run after every nominal check, the least destructive first (the empty action or
-//    observation last). The kRLTerm checks come last. After a refusal the checks left (the probes
-//    after it, kRLTerm and the close after it) run on a second connection if the component
-//    connects again within reconnect_timeout (serve-* --forever); otherwise they are NOT
-//    CHECKED, with the reason, and the report does not pass (exit code 3).
+//    observation last), so a refusal costs only the probes after it and the kRLTerm checks, which
+//    are then SKIP with the reason.
 //
 //   ProbeLink link;
 //   const std::uint16_t port = link.Listen("127.0.0.1", 0);
@@ -40,9 +38,6 @@ namespace rlbridge::conformance {
 struct BatteryOptions {
   // How long to wait for the component to connect and send its handshake.
   std::chrono::milliseconds accept_timeout{60'000};
-  // After a probe ended the session: how long to wait for the component to connect again, so the
-  // kRLTerm checks run on a second connection.
-  std::chrono::milliseconds reconnect_timeout{3'000};
   // How long each reply may take (for an experiment: how long it may be silent between requests),
   // so a hung component fails a check instead of hanging the checker.
   std::chrono::milliseconds reply_timeout{10'000};

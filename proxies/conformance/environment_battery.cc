@@ -235,7 +235,7 @@ Report RunEnvironmentBattery(ProbeLink& link, const BatteryOptions& options) {
   session.set_current_check("handshake");
   if (!CheckHandshake(link, wire::Role::kEnvironment, options.accept_timeout, report))
     session.Break("no environment session");
-  RunChecks(session, checks, report, {wire::Role::kEnvironment, options.reconnect_timeout});
+  RunChecks(session, checks, report);
   return report;
 }
 

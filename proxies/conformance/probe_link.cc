@@ -102,9 +102,9 @@ std::optional<wire::Connect> ProbeLink::Accept(std::chrono::milliseconds timeout
     why = "nothing connected and sent a handshake within " + SecondsText(timeout) + " (--accept-timeout)";
     return std::nullopt;
   }
-  // The listener stays open (unlike the reference core's after its three clients): a component
-  // that reconnects after a session that a probe ended (serve-* --forever) gets the kRLTerm checks
-  // on its second connection. Nothing else is accepted until Accept is called again.
+  // As the reference core does after its three clients: no second connection to this session.
+  boost::system::error_code error;
+  sockets_->acceptor.close(error);
   sockets_->socket = std::move(peer->socket);
   frames_ = std::move(peer->frames);
   peer_address_ = std::move(peer->address);
@@ -172,7 +172,7 @@ Received ProbeLink::Receive(std::chrono::milliseconds deadline) {
     if (!socket_error.empty()) {
       out.kind = Received::Kind::kSocketError;
       out.detail = "the connection failed: " + socket_error;
-      CloseConnection();
+      Close();
       return out;
     }
     if (*received == 0) {
@@ -186,7 +186,7 @@ Received ProbeLink::Receive(std::chrono::milliseconds deadline) {
       out.kind = frames_.failed() ? Received::Kind::kUndecodable : Received::Kind::kClosed;
       out.detail = frames_.failed() ? "closed in the middle of a frame: " + frames_.error().Describe()
                                     : "closed the connection (EOF)";
-      CloseConnection();
+      Close();
       return out;
     }
   }
@@ -200,19 +200,13 @@ std::size_t ProbeLink::UnrequestedBytes(std::chrono::milliseconds grace) {
   return frames_.buffered();
 }
 
-void ProbeLink::CloseConnection() {
+void ProbeLink::Close() {
   if (!sockets_) return;
   boost::system::error_code ignored;
   if (sockets_->socket.is_open()) {
     sockets_->socket.shutdown(tcp::socket::shutdown_both, ignored);
     sockets_->socket.close(ignored);
   }
-}
-
-void ProbeLink::Close() {
-  if (!sockets_) return;
-  CloseConnection();
-  boost::system::error_code ignored;
   sockets_->acceptor.close(ignored);
 }
 

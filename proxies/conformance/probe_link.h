@@ -62,8 +62,7 @@ class ProbeLink {
 
   // Waits for the first client whose first frame is a handshake; refused sources and connections
   // that close or send something else (port probes) are logged and skipped
-  // (proxies/peer_acceptor.h). nullopt with `why` set when none came in time. A second call
-  // (after the first connection closed) waits for the component to connect again.
+  // (proxies/peer_acceptor.h). nullopt with `why` set when none came in time. Stops listening.
   std::optional<wire::Connect> Accept(std::chrono::milliseconds timeout, std::string& why);
 
   // One whole frame. Returns false (with `why`) when the peer has gone.
@@ -76,9 +75,6 @@ class ProbeLink {
   // them: a reply should be exactly one frame.
   std::size_t UnrequestedBytes(std::chrono::milliseconds grace);
 
-  // Closes the connection (the listener stays open for a reconnect).
-  void CloseConnection();
-  // Closes the connection and stops listening.
   void Close();
   bool connected() const;
   // "127.0.0.1:51234", or "" before Accept.

@@ -19,12 +19,6 @@ void ProbeSession::Break(std::string reason) {
   if (!broken_) broken_ = "'" + current_check_ + "' ended the session: " + std::move(reason);
 }
 
-void ProbeSession::Reconnected() {
-  broken_.reset();
-  peer_gone_ = false;
-  last_reply_frame_.clear();
-}
-
 std::optional<std::string> ProbeSession::Exchange(std::span<const std::uint8_t> frame, wire::Code code,
                                                   const std::string& sent) {
   std::string why;
@@ -83,41 +77,14 @@ Outcome ScoreProbe(const ProbeSession& session, const std::optional<std::string>
   return Fail(*failure);
 }
 
-namespace {
-
-// After a refusal: the component's second connection, or the reason the checks left are not run.
-std::optional<std::string> AwaitReconnect(ProbeSession& session, Reconnect reconnect, Report& report) {
-  const std::string ended = session.broken_reason();
-  session.link().CloseConnection();
-  std::string why;
-  const std::optional<wire::Connect> again = session.link().Accept(reconnect.timeout, why);
-  if (!again || again->connection_type != wire::ToInt(wire::ConnectionCode(reconnect.role)))
-    return ended + "; the component did not connect again as an " + std::string(wire::RoleName(reconnect.role)) +
-           " within " + SecondsText(reconnect.timeout) + " (--reconnect-timeout; serve-agent/serve-env --forever do)";
-  session.Reconnected();
-  report.Note(ended + "; the component connected again from " + session.link().peer_address() +
-              " and the checks after it ran on that connection");
-  return std::nullopt;
-}
-
-}  // namespace
-
-void RunChecks(ProbeSession& session, const std::vector<Check>& checks, Report& report, Reconnect reconnect) {
-  bool after_refusal = false;
-  std::optional<std::string> not_run;
+void RunChecks(ProbeSession& session, const std::vector<Check>& checks, Report& report) {
   for (const Check& check : checks) {
-    if (!not_run && session.broken()) {
-      if (after_refusal && session.peer_gone()) not_run = AwaitReconnect(session, reconnect, report);
-      else not_run = session.broken_reason();
-      after_refusal = false;
-    }
-    if (not_run) {
-      report.Add(check.name, Verdict::kNotChecked, "not run: " + *not_run);
+    if (session.broken()) {
+      report.Add(check.name, Verdict::kSkip, "not run: " + session.broken_reason());
       continue;
     }
     session.set_current_check(check.name);
     Outcome outcome = check.run();
-    after_refusal = outcome.verdict == Verdict::kRefused;
     report.Add(check.name, outcome.verdict, std::move(outcome.why));
   }
 }

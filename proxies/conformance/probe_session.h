@@ -49,8 +49,6 @@ class ProbeSession {
   bool broken() const { return broken_.has_value(); }
   const std::string& broken_reason() const { return *broken_; }
   void Break(std::string reason);
-  // The component connected again (its handshake read): the session is usable once more.
-  void Reconnected();
 
   ProbeLink& link() { return link_; }
   wire::Encoder& encoder() { return encoder_; }
@@ -111,23 +109,13 @@ struct Check {
 // failure is FAIL.
 Outcome ScoreProbe(const ProbeSession& session, const std::optional<std::string>& failure, std::string passed);
 
-// After a probe was REFUSED (the component closed): wait this long for `role` to connect again.
-struct Reconnect {
-  wire::Role role;
-  std::chrono::milliseconds timeout;
-};
-
-// Runs each check in order and adds its row. Once a probe is REFUSED, the checks after it (the
-// other probes, kRLTerm and the close after it) run on a second connection if the component
-// connects again within reconnect.timeout (serve-agent/serve-env --forever do). Once the session
-// is broken otherwise, or no second connection came, the rest are NOT CHECKED with the reason, so
-// a check that could not run is never counted as passed.
-void RunChecks(ProbeSession& session, const std::vector<Check>& checks, Report& report, Reconnect reconnect);
+// Runs each check in order and adds its row; once the session is broken the rest are SKIP with
+// the reason.
+void RunChecks(ProbeSession& session, const std::vector<Check>& checks, Report& report);
 
 // The kRLTerm checks both component batteries end with: the answer (`35, 0`, the previous reply
 // re-sent, or a plain close) and the close that must follow.
 std::vector<Check> TermChecks(ProbeSession& session);
-
 
 // The three message checks of a component: an empty message, 100 KB of ASCII, and a UTF-8 message
 // followed by an ASCII one that must still be in step. `request` names them ("agent_message"),

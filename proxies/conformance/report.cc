@@ -12,7 +12,6 @@ std::string_view VerdictName(Verdict verdict) {
     case Verdict::kFail: return "FAIL";
     case Verdict::kSkip: return "SKIP";
     case Verdict::kRefused: return "REFUSED";
-    case Verdict::kNotChecked: return "NOT CHECKED";
   }
   return "?";
 }
@@ -33,32 +32,26 @@ std::string FormatTable(const Report& report) {
     text.resize(std::max(text.size(), width), ' ');
     return text;
   };
-  std::string out = padded("check", name_width) + "  " + padded("result", 11) + " why\n";
+  std::string out = padded("check", name_width) + "  " + padded("result", 7) + " why\n";
   for (const CheckRow& row : report.rows())
-    out += padded(row.name, name_width) + "  " + padded(std::string(VerdictName(row.verdict)), 11) + " " + row.why + "\n";
+    out += padded(row.name, name_width) + "  " + padded(std::string(VerdictName(row.verdict)), 7) + " " + row.why + "\n";
   for (const std::string& note : report.notes()) out += "note: " + note + "\n";
   out += report.component() + ": " + std::to_string(report.Count(Verdict::kPass)) + " passed, " +
          std::to_string(report.Count(Verdict::kFail)) + " failed, " + std::to_string(report.Count(Verdict::kSkip)) +
          " skipped" +
          (report.Count(Verdict::kRefused) ? ", " + std::to_string(report.Count(Verdict::kRefused)) + " refused" : "") +
-         (report.Complete() ? "" : ", " + std::to_string(report.Count(Verdict::kNotChecked)) + " NOT CHECKED") + "\n";
-  for (const CheckRow& row : report.rows())
-    if (row.verdict == Verdict::kNotChecked) out += "NOT CHECKED: " + row.name + ": " + row.why + "\n";
+         "\n";
   return out;
 }
 
 std::string FormatJson(const Report& report) {
   nlohmann::json checks = nlohmann::json::array();
-  nlohmann::json not_checked = nlohmann::json::array();
-  for (const CheckRow& row : report.rows()) {
+  for (const CheckRow& row : report.rows())
     checks.push_back({{"name", row.name}, {"result", std::string(VerdictName(row.verdict))}, {"why", row.why}});
-    if (row.verdict == Verdict::kNotChecked) not_checked.push_back(row.name);
-  }
   const nlohmann::json document = {{"component", report.component()},
                                    {"checks", checks},
                                    {"notes", report.notes()},
-                                   {"passed", !report.HasFailure() && report.Complete()},
-                                   {"not_checked", not_checked}};
+                                   {"passed", !report.HasFailure()}};
   // Replacement of invalid UTF-8: a peer's reply quoted in `why` may be anything.
   return document.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }

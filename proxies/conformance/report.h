@@ -15,12 +15,9 @@ namespace rlbridge::conformance {
 // kRefused: the component closed the connection in answer to a probe beyond the task spec it
 // declared or was given (battery.h says which probes those are). Not a failure: RL-Glue has no
 // error reply, so a close is the only way to refuse. The session ends there.
-// kSkip: the check does not apply to this component (no double dimension to probe).
-// kNotChecked: the check applies but could not run (the session had ended and the component did
-// not connect again); the component is not known to conform there, and the exit code says so.
-enum class Verdict : std::uint8_t { kPass, kFail, kSkip, kRefused, kNotChecked };
+enum class Verdict : std::uint8_t { kPass, kFail, kSkip, kRefused };
 
-std::string_view VerdictName(Verdict verdict);  // "PASS", "FAIL", "SKIP", "REFUSED", "NOT CHECKED"
+std::string_view VerdictName(Verdict verdict);  // "PASS", "FAIL", "SKIP", "REFUSED"
 
 struct CheckRow {
   std::string name;
@@ -41,7 +38,6 @@ class Report {
   const std::vector<std::string>& notes() const { return notes_; }
   std::size_t Count(Verdict verdict) const;
   bool HasFailure() const { return Count(Verdict::kFail) > 0; }
-  bool Complete() const { return Count(Verdict::kNotChecked) == 0; }
 
  private:
   std::string component_;
@@ -49,11 +45,9 @@ class Report {
   std::vector<std::string> notes_;
 };
 
-// Columns check | result | why, then the notes and a one-line summary, then one line per check
-// NOT CHECKED with its reason.
+// Columns check | result | why, then the notes and a one-line summary.
 std::string FormatTable(const Report& report);
-// {"component": ..., "checks": [{"name", "result", "why"}...], "notes": [...], "passed": bool,
-//  "not_checked": [names...]}; passed is false when a check failed or could not run.
+// {"component": ..., "checks": [{"name", "result", "why"}...], "notes": [...], "passed": bool}
 std::string FormatJson(const Report& report);
 
 }  // namespace rlbridge::conformance

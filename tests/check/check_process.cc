@@ -100,9 +100,8 @@ std::string CheckRun::Table() const {
 }
 
 CheckRun RunCheck(const std::string& role, const std::vector<std::string>& checker_flags,
-                  const std::function<std::vector<std::string>(std::uint16_t)>& component, bool json) {
-  std::vector<std::string> argv{RLBRIDGE_BINARY, "check", role, "--port", "0"};
-  if (json) argv.push_back("--json");
+                  const std::function<std::vector<std::string>(std::uint16_t)>& component) {
+  std::vector<std::string> argv{RLBRIDGE_BINARY, "check", role, "--port", "0", "--json"};
   argv.insert(argv.end(), checker_flags.begin(), checker_flags.end());
   Child checker = Spawn(argv, /*capture=*/true);
   std::string out, err;
@@ -120,8 +119,7 @@ CheckRun RunCheck(const std::string& role, const std::vector<std::string>& check
   Pump(checker, out, err, [] { return false; });
   run.exit_code = WaitExit(checker.pid);
   run.checker_stderr = err;
-  run.stdout_text = out;
-  if (json) run.report = nlohmann::json::parse(out, nullptr, /*allow_exceptions=*/false);
+  run.report = nlohmann::json::parse(out, nullptr, /*allow_exceptions=*/false);
   // The component has nothing left to talk to; one that hangs (a negative test) is ended here. Its
   // exit status is not part of any assertion, so ending a well-behaved one early is harmless.
   ::kill(peer.pid, SIGTERM);

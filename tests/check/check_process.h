@@ -15,7 +15,6 @@ namespace rlbridge::conformance::testing {
 struct CheckRun {
   int exit_code = -1;          // the checker's exit status (-1: it did not exit normally)
   nlohmann::json report;       // its --json output (null if it printed none)
-  std::string stdout_text;     // what it printed (the table, without --json)
   std::string checker_stderr;  // for assertion messages
 
   // The row of one check, or an empty object when there is none.
@@ -24,8 +23,8 @@ struct CheckRun {
   std::string Table() const;
 };
 
-// `component(port)` is the argv of the component under test; `json` false runs without --json.
+// `component(port)` is the argv of the component under test.
 CheckRun RunCheck(const std::string& role, const std::vector<std::string>& checker_flags,
-                  const std::function<std::vector<std::string>(std::uint16_t)>& component, bool json = true);
+                  const std::function<std::vector<std::string>(std::uint16_t)>& component);
 
 }  // namespace rlbridge::conformance::testing

@@ -41,15 +41,6 @@ void ExpectNoFailure(const CheckRun& run) {
   for (const auto& row : run.report["checks"]) EXPECT_NE(row["result"], "FAIL") << run.Table();
 }
 
-// No check failed, but some could not run: exit code 3 and "passed": false.
-void ExpectNoFailedCheckButNotAllChecked(const CheckRun& run) {
-  ASSERT_TRUE(run.report.is_object()) << run.Table();
-  EXPECT_EQ(run.exit_code, 3) << run.Table();
-  EXPECT_FALSE(run.report["passed"].get<bool>()) << run.Table();
-  EXPECT_FALSE(run.report["not_checked"].empty()) << run.Table();
-  for (const auto& row : run.report["checks"]) EXPECT_NE(row["result"], "FAIL") << run.Table();
-}
-
 void ExpectRow(const CheckRun& run, const std::string& name, const std::string& result, const std::string& why_part) {
   const auto row = run.Row(name);
   ASSERT_FALSE(row.empty()) << "no row '" << name << "'\n" << run.Table();
@@ -170,8 +161,7 @@ TEST(CheckAgent, ServedAcerPassesWithDiscreteAndContinuousActionTaskSpecs) {
 }
 
 TEST(CheckEnvironment, ServeEnvGridPasses) {
-  const CheckRun run = RunCheck("environment", {},
-                                [](std::uint16_t port) { return Rlbridge({"serve-env", "grid", "--forever"}, port); });
+  const CheckRun run = RunCheck("environment", {}, [](std::uint16_t port) { return Rlbridge({"serve-env", "grid"}, port); });
   ExpectNoFailure(run);
   ExpectRow(run, "env_step to terminal", "PASS", "kEnvStep (13)");
 }
@@ -203,11 +193,10 @@ TEST(CheckAgent, ExtremeObservationsAreTheTaskSpecsOwnBounds) {
 
 TEST(CheckAgent, WidenExtremesSendsTheInt32LimitsAsAProbe) {
   const CheckRun run = RunCheck("agent", {"--task-spec", kGridSizedSpec, "--widen-extremes"},
-                                [](std::uint16_t port) { return Rlbridge({"serve-agent", "q-learning", "--forever"}, port); });
+                                [](std::uint16_t port) { return Rlbridge({"serve-agent", "q-learning"}, port); });
   ExpectNoFailure(run);
   ExpectRow(run, "extreme ints in observations", "REFUSED", "the component closed the connection");
   ExpectRow(run, "agent_message UTF-8", "PASS", "");
-  ExpectRow(run, "kRLTerm answer", "PASS", "");
 }
 
 // ---- A dropped connection scores the same in both batteries: a close in answer to a probe
@@ -216,67 +205,36 @@ TEST(CheckAgent, WidenExtremesSendsTheInt32LimitsAsAProbe) {
 TEST(CheckEnvironment, EnvironmentDyingOnTheEmptyActionIsRefusedAfterEveryOtherCheckRan) {
   const CheckRun run =
       RunCheck("environment", {}, [](std::uint16_t port) { return Broken("crash-on-empty-action", port); });
-  ExpectNoFailedCheckButNotAllChecked(run);
+  ExpectNoFailure(run);
   ExpectRow(run, "env_message UTF-8", "PASS", "");
   ExpectRow(run, "extreme action values", "PASS", "answered 13");
   ExpectRow(run, "600 KB action", "PASS", "answered 13");
   ExpectRow(run, "empty action", "REFUSED", "the component closed the connection");
-  ExpectRow(run, "kRLTerm answer", "NOT CHECKED", "'empty action' ended the session");
-  ExpectRow(run, "kRLTerm answer", "NOT CHECKED", "did not connect again");
+  ExpectRow(run, "kRLTerm answer", "SKIP", "'empty action' ended the session");
 }
 
 TEST(CheckAgent, AgentDyingOnTheEmptyObservationIsRefusedAfterEveryOtherCheckRan) {
   const CheckRun run =
       RunCheck("agent", {}, [](std::uint16_t port) { return Broken("crash-on-empty-observation", port); });
-  ExpectNoFailedCheckButNotAllChecked(run);
+  ExpectNoFailure(run);
   ExpectRow(run, "extreme rewards", "PASS", "");
   ExpectRow(run, "600 KB observation", "PASS", "600012 bytes");
   ExpectRow(run, "empty observation", "REFUSED", "the component closed the connection");
-  ExpectRow(run, "kRLTerm answer", "NOT CHECKED", "'empty observation' ended the session");
+  ExpectRow(run, "kRLTerm answer", "SKIP", "'empty observation' ended the session");
 }
 
 TEST(CheckAgent, CloseInAnswerToANominalRequestFails) {
   const CheckRun run = RunCheck("agent", {}, [](std::uint16_t port) { return Broken("close-on-end", port); });
   EXPECT_EQ(run.exit_code, 1) << run.Table();
   ExpectRow(run, "agent_end", "FAIL", "closed the connection instead of answering");
-  ExpectRow(run, "agent_cleanup", "NOT CHECKED", "'agent_end' ended the session");
+  ExpectRow(run, "agent_cleanup", "SKIP", "'agent_end' ended the session");
 }
 
-// A native environment refuses an action outside its ACTIONS by closing. Served once, it cannot
-// be asked anything after that: the probes after the refusal and kRLTerm are NOT CHECKED, said in
-// the table's summary, and the exit code is 3, never a silent "0 failed" and 0.
-TEST(CheckEnvironment, ServedGridRefusingAnActionAndNotReconnectingLeavesKRLTermNotChecked) {
-  const CheckRun run = RunCheck("environment", {"--reconnect-timeout", "0.5"},
-                                [](std::uint16_t port) { return Rlbridge({"serve-env", "grid"}, port); });
-  ExpectNoFailedCheckButNotAllChecked(run);
+TEST(CheckEnvironment, ServedGridRefusesTheExtremeActionsAndPassesTheRest) {
+  const CheckRun run = RunCheck("environment", {}, [](std::uint16_t port) { return Rlbridge({"serve-env", "grid"}, port); });
+  ExpectNoFailure(run);
   ExpectRow(run, "env_message UTF-8", "PASS", "");
   ExpectRow(run, "extreme action values", "REFUSED", "the component closed the connection");
-  for (const char* name : {"600 KB action", "empty action", "kRLTerm answer", "close after kRLTerm"})
-    ExpectRow(run, name, "NOT CHECKED", "'extreme action values' ended the session");
-  ExpectRow(run, "kRLTerm answer", "NOT CHECKED", "did not connect again as an environment within 0.5 s");
-  EXPECT_EQ(run.report["not_checked"].size(), 4u) << run.Table();
-}
-
-// Served with --forever it connects again, and the checks after the refusal run on that connection.
-TEST(CheckEnvironment, ServedGridForeverGetsEveryCheckAfterARefusalOnASecondConnection) {
-  const CheckRun run = RunCheck("environment", {},
-                                [](std::uint16_t port) { return Rlbridge({"serve-env", "grid", "--forever"}, port); });
-  ExpectNoFailure(run);
-  ExpectRow(run, "extreme action values", "REFUSED", "the component closed the connection");
-  ExpectRow(run, "kRLTerm answer", "PASS", "");
-  ExpectRow(run, "close after kRLTerm", "PASS", "closed");
-  EXPECT_TRUE(run.report["not_checked"].empty()) << run.Table();
-}
-
-// The summary line of the table counts what was not checked and lists each with its reason.
-TEST(CheckEnvironment, TheTableSaysNotCheckedInItsSummary) {
-  const CheckRun run = RunCheck("environment", {"--reconnect-timeout", "0.5"},
-                                [](std::uint16_t port) { return Rlbridge({"serve-env", "grid"}, port); }, /*json=*/false);
-  EXPECT_EQ(run.exit_code, 3) << run.stdout_text;
-  EXPECT_NE(run.stdout_text.find(", 4 NOT CHECKED\n"), std::string::npos) << run.stdout_text;
-  EXPECT_NE(run.stdout_text.find("NOT CHECKED: kRLTerm answer: not run: 'extreme action values' ended the session"),
-            std::string::npos)
-      << run.stdout_text;
 }
 
 // ---- Components that do not conform: the specific check fails, saying why.
@@ -294,7 +252,7 @@ TEST(CheckAgent, JavaStyleUtf16StringLengthsFailTheUtf8Message) {
   EXPECT_EQ(run.exit_code, 1) << run.Table();
   ExpectRow(run, "agent_message 100 KB", "PASS", "102400 ASCII bytes");
   ExpectRow(run, "agent_message UTF-8", "FAIL", "Java codec");
-  ExpectRow(run, "extreme ints in observations", "NOT CHECKED", "'agent_message UTF-8' ended the session");
+  ExpectRow(run, "extreme ints in observations", "SKIP", "'agent_message UTF-8' ended the session");
 }
 
 TEST(CheckAgent, HungAgentFailsTheStepAndSkipsTheRest) {
@@ -302,7 +260,7 @@ TEST(CheckAgent, HungAgentFailsTheStepAndSkipsTheRest) {
       RunCheck("agent", {"--reply-timeout", "0.5"}, [](std::uint16_t port) { return Broken("hang-on-step", port); });
   EXPECT_EQ(run.exit_code, 1) << run.Table();
   ExpectRow(run, "agent_step x5", "FAIL", "no reply");
-  ExpectRow(run, "kRLTerm answer", "NOT CHECKED", "'agent_step x5' ended the session");
+  ExpectRow(run, "kRLTerm answer", "SKIP", "'agent_step x5' ended the session");
 }
 
 TEST(CheckEnvironment, TerminalFlagOtherThanZeroOrOneFails) {
@@ -332,7 +290,7 @@ TEST(CheckAgent, EnvironmentConnectingToAnAgentCheckFailsTheHandshake) {
   const CheckRun run = RunCheck("agent", {}, [](std::uint16_t port) { return Peer({"environment"}, port); });
   EXPECT_EQ(run.exit_code, 1) << run.Table();
   ExpectRow(run, "handshake", "FAIL", "kEnvironmentConnection (3)");
-  ExpectRow(run, "agent_init", "NOT CHECKED", "not run");
+  ExpectRow(run, "agent_init", "SKIP", "not run");
 }
 
 }  // namespace

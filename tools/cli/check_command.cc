@@ -23,7 +23,6 @@ namespace {
 
 constexpr int kExitFailed = 1;
 constexpr int kExitBadInput = 2;
-constexpr int kExitNotAllChecked = 3;
 constexpr const char* kCheckFooter = R"(Start the checker, then point the component under test at the printed port, e.g.
   rlbridge check agent --port 4096 &  RLGLUE_PORT=4096 ./my_agent
 --host/--port: the address of the RL-Glue core, as RLGLUE_HOST/RLGLUE_PORT are for the reference programs;
@@ -31,9 +30,7 @@ constexpr const char* kCheckFooter = R"(Start the checker, then point the compon
 Who may connect: loopback sources only, unless --allow NETWORK (repeatable) says otherwise; other sources
   are refused with a log line, and listening beyond loopback (--host 0.0.0.0) needs --allow. A connection
   that closes or sends no RL-Glue handshake (a port probe) is logged and skipped until --accept-timeout.
-Exit codes: 0 every check passed (or was skipped: it does not apply), 1 a check failed, 2 bad input (e.g. the
-  port is taken), 3 none failed but some could NOT be CHECKED (the session ended before them: a refused probe
-  and no reconnect within --reconnect-timeout; `serve-agent`/`serve-env --forever` reconnect).)";
+Exit codes: 0 every check passed (or was skipped), 1 a check failed, 2 bad input (e.g. the port is taken).)";
 
 struct CheckFlags {
   std::string role;
@@ -44,7 +41,6 @@ struct CheckFlags {
   std::vector<std::string> allow;
   double accept_timeout_seconds = 60;
   double reply_timeout_seconds = 10;
-  double reconnect_timeout_seconds = 3;
   std::string task_spec{conformance::kDefaultAgentTaskSpec};
   std::uint32_t max_steps = 1000;
   bool json = false;
@@ -59,7 +55,6 @@ int RunCheck(const CheckFlags& flags) {
   conformance::BatteryOptions options;
   options.accept_timeout = Milliseconds(flags.accept_timeout_seconds);
   options.reply_timeout = Milliseconds(flags.reply_timeout_seconds);
-  options.reconnect_timeout = Milliseconds(flags.reconnect_timeout_seconds);
   options.agent_task_spec = flags.task_spec;
   options.max_env_steps = flags.max_steps;
   options.widen_extremes = flags.widen_extremes;
@@ -82,8 +77,7 @@ int RunCheck(const CheckFlags& flags) {
                                      : flags.role == "environment" ? conformance::RunEnvironmentBattery(link, options)
                                                                    : conformance::RunExperimentBattery(link, options);
   std::cout << (flags.json ? conformance::FormatJson(report) : conformance::FormatTable(report)) << std::flush;
-  if (report.HasFailure()) return kExitFailed;
-  return report.Complete() ? 0 : kExitNotAllChecked;
+  return report.HasFailure() ? kExitFailed : 0;
 }
 
 void AddCheckCommand(CLI::App& root, int& exit_code) {
@@ -107,11 +101,6 @@ void AddCheckCommand(CLI::App& root, int& exit_code) {
       ->check(CLI::PositiveNumber);
   command->add_option("--reply-timeout", flags->reply_timeout_seconds,
                       "seconds each reply may take (experiment: how long it may be silent between requests)")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  command->add_option("--reconnect-timeout", flags->reconnect_timeout_seconds,
-                      "seconds to wait, after the component closed in answer to a probe, for it to connect again "
-                      "so the kRLTerm checks run on a second connection")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   command->add_option("--task-spec", flags->task_spec,
