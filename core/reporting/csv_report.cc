@@ -46,6 +46,7 @@ CsvReport::CsvReport(const ReportSpec& spec, const ReportSources& sources, std::
     columns_.push_back({&value, column.accumulator, value.cadence == ValueCadence::kEpisode, {}});
     header_ += (header_.empty() ? "" : ",") + column.Header();
   }
+  pending_.reserve(2 * kBufferBytes);  // a row may start just below kBufferBytes
   file_.open(path_, std::ios::out | std::ios::trunc | std::ios::binary);
   if (!file_) throw std::runtime_error("report " + path_.string() + ": cannot create file: " + std::strerror(errno));
 }
@@ -103,7 +104,8 @@ void CsvReport::WriteRow() {
   pending_ += '\n';
   trigger_.RowWritten();
   ++rows_written_;
-  FlushIfDue();
+  if (pending_.size() >= kBufferBytes) Flush();
+  else FlushIfDue();
 }
 
 void CsvReport::FlushIfDue() {

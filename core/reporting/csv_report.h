@@ -8,6 +8,7 @@
 #pragma once
 
 #include <chrono>
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -38,6 +39,9 @@ class CsvReport final : public ExperimentObserver {
   static constexpr Clock::duration kFlushInterval = std::chrono::seconds(1);
   // Reading the clock costs about as much as a grid step, so a step reads it only this often.
   static constexpr int kStepsBetweenClockReads = 64;
+  // Rows are written early once this many bytes wait, so a fast run's buffer never outgrows the
+  // capacity reserved at construction (no allocation per row) and memory stays bounded.
+  static constexpr std::size_t kBufferBytes = 64 * 1024;
 
   // Binds every column to its value, throwing ReportSpecError that lists the valid values when a
   // name is unknown, then creates (truncates) `path`, throwing std::runtime_error if it cannot.

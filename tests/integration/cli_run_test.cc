@@ -244,7 +244,8 @@ long ExpectConsecutiveEpisodeRows(const std::string& text) {
   EXPECT_FALSE(lines.empty());
   if (lines.empty()) return 0;
   EXPECT_EQ(lines[0], "episode");
-  for (std::size_t i = 1; i < lines.size(); ++i) EXPECT_EQ(lines[i], std::to_string(i)) << "row " << i;
+  // Cells are the shortest form of a double (episode 100000 is "1e+05"), so compare the numbers.
+  for (std::size_t i = 1; i < lines.size(); ++i) EXPECT_EQ(std::stod(lines[i]), static_cast<double>(i)) << "row " << i;
   return static_cast<long>(lines.size()) - 1;
 }
 

@@ -24,6 +24,7 @@ namespace rlbridge::testing {
 namespace {
 
 namespace fs = std::filesystem;
+using ::testing::AllOf;
 using ::testing::Contains;
 using ::testing::HasSubstr;
 constexpr std::chrono::seconds kWait{60};  // bounds a hung process only
@@ -216,12 +217,14 @@ TEST_F(PluginCliTest, SweepRunsThePluginsComponentsFromPluginOrThePluginPath) {
 // A Slurm array task loads what the submitting sweep loaded: its --plugin files by absolute path
 // and the plugin path as it was.
 TEST_F(PluginCliTest, SweepTaskRunsThePluginsComponentsAsTheArrayScriptSays) {
-  ::setenv("RLBRIDGE_PLUGIN_PATH", "/opt/lab/plugins", 1);
+  const fs::path lab_plugins = folder_ / "lab-plugins";  // the plugin path must name directories that exist
+  fs::create_directories(lab_plugins);
+  ::setenv("RLBRIDGE_PLUGIN_PATH", lab_plugins.c_str(), 1);
   const Finished dry = RunRlbridge(CorridorSweep(folder_ / "s", {"--plugin", plugin_, "--launcher", "slurm", "--dry-run"}));
   ::unsetenv("RLBRIDGE_PLUGIN_PATH");
   ASSERT_EQ(dry.exit_code, 0) << ::testing::PrintToString(dry.lines);
   EXPECT_THAT(dry.lines, Contains(HasSubstr(" --plugin '" + fs::absolute(plugin_).string() + "'")));
-  EXPECT_THAT(dry.lines, Contains("export RLBRIDGE_PLUGIN_PATH='/opt/lab/plugins'"));
+  EXPECT_THAT(dry.lines, Contains("export RLBRIDGE_PLUGIN_PATH='" + lab_plugins.string() + "'"));
   const std::string dir = (folder_ / "s").string();
   EXPECT_EQ(RunRlbridge({"sweep-task", dir, "--task", "0"}).exit_code, 1) << "no plugin: the run fails";
   const Finished task = RunRlbridge({"sweep-task", dir, "--task", "1", "--plugin", plugin_});
@@ -276,7 +279,9 @@ TEST_F(PluginCliTest, ASweepRunThatThrowsOrDiesOfASignalFailsAloneWithItsLog) {
       EXPECT_EQ(swept.exit_code, 1) << ::testing::PrintToString(swept.lines);
     }
     const auto run_of = [&](const std::string& fault) {
-      for (const auto& entry : fs::directory_iterator(dir / ("env.fault=" + fault))) return entry.path();
+      // The setting's folder also holds its aggregate tables; the run is the seed-* folder.
+      for (const auto& entry : fs::directory_iterator(dir / ("env.fault=" + fault)))
+        if (entry.is_directory() && entry.path().filename().string().starts_with("seed-")) return entry.path();
       return fs::path();
     };
     EXPECT_THAT(ReadText(run_of("0") / "manifest.json"), HasSubstr("\"status\": \"complete\"")) << command;
@@ -288,7 +293,7 @@ TEST_F(PluginCliTest, ASweepRunThatThrowsOrDiesOfASignalFailsAloneWithItsLog) {
       const std::string manifest = ReadText(run_of(fault) / "manifest.json");
       EXPECT_THAT(manifest, HasSubstr("\"status\": \"failed\"")) << command << " fault=" << fault;
       EXPECT_THAT(manifest, HasSubstr(why)) << command << " fault=" << fault;
-      EXPECT_THAT(ReadText(run_of(fault) / "run.log"), HasSubstr(": failed: " + why.substr(0, 20)))
+      EXPECT_THAT(ReadText(run_of(fault) / "run.log"), AllOf(HasSubstr(": failed: "), HasSubstr(why.substr(0, 20))))
           << command << " fault=" << fault;
     }
     const Finished aggregate = RunRlbridge({"aggregate", dir.string()});

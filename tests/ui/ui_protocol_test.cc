@@ -254,7 +254,7 @@ TEST_F(UiFixture, TheRunRecordNamesTheRandomSeedAndItsRerunRepeatsTheReportByteF
   WebSocket ws(port_);
   const auto reply = Post(port_, "/api/experiments",
                           R"({"agent":"q-learning","environment":"grid",)"
-                          R"("parameters":{"experiment.episodes":"300","agent.alpha":"0.2"}})");
+                          R"("parameters":{"experiment.episodes":"300","agent.beta":"0.2"}})");
   ASSERT_EQ(reply.status, 201u) << reply.body;
   const std::string id = reply.Json()["id"];
   ASSERT_TRUE(ws.ReadUntil([&](const json& m) {
@@ -271,7 +271,7 @@ TEST_F(UiFixture, TheRunRecordNamesTheRandomSeedAndItsRerunRepeatsTheReportByteF
   EXPECT_EQ(manifest->status, "complete");
   EXPECT_EQ(manifest->agent, "q-learning");
   EXPECT_EQ(manifest->environment, "grid");
-  EXPECT_EQ(manifest->parameters, (SweepParameters{{"experiment.episodes", "300"}, {"agent.alpha", "0.2"}}));
+  EXPECT_EQ(manifest->parameters, (SweepParameters{{"agent.beta", "0.2"}, {"experiment.episodes", "300"}}));
   EXPECT_EQ(listed["seed"], std::to_string(manifest->seed));
   EXPECT_LT(manifest->seed, std::uint64_t{1} << 53);
   EXPECT_FALSE(manifest->start.empty());
@@ -428,7 +428,12 @@ TEST_F(UiFixture, PlotIsTheLearningCurveOfTheReportSoFar) {
   const std::string id = StartEndlessGrid();
   WebSocket ws(port_);
   ASSERT_TRUE(ws.ReadUntil([&](const json& m) { return m["type"] == "curve" && m["episodes"] > 1; }));
+  // Reports reach the file once a second (buffered): until the first rows have, the plot is a 409
+  // that says so; ask again until they are there, for at most 10 s.
   auto plot = Get(port_, "/api/experiments/" + id + "/plot.svg");
+  for (const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+       plot.status == 409u && std::chrono::steady_clock::now() < give_up;)
+    plot = Get(port_, "/api/experiments/" + id + "/plot.svg");
   ASSERT_EQ(plot.status, 200u) << plot.body;
   EXPECT_EQ(plot.headers["content-type"], "image/svg+xml");
   EXPECT_NE(plot.body.find("<svg"), std::string::npos);
