@@ -119,8 +119,8 @@ std::unique_ptr<Environment<S, A>> Environment<S, A>::Clone() const {
 #define RLBRIDGE_REGISTRY_CONCAT(a, b) RLBRIDGE_REGISTRY_CONCAT2(a, b)
 // Type must be a single token or alias (write `using RandomIntAgent = RandomAgent<int, int>;`).
 #define RLBRIDGE_REGISTER_AGENT(Type, name, description)                                \
-  static const bool RLBRIDGE_REGISTRY_CONCAT(rlbridge_registered_agent_, __LINE__) = \
+  static const bool RLBRIDGE_REGISTRY_CONCAT(rlbridge_registered_agent_, __COUNTER__) = \
       ::rlbridge::Registry::Instance().AddAgent<Type>(name, description)
 #define RLBRIDGE_REGISTER_ENVIRONMENT(Type, name, description)                                \
-  static const bool RLBRIDGE_REGISTRY_CONCAT(rlbridge_registered_environment_, __LINE__) = \
+  static const bool RLBRIDGE_REGISTRY_CONCAT(rlbridge_registered_environment_, __COUNTER__) = \
       ::rlbridge::Registry::Instance().AddEnvironment<Type>(name, description)

@@ -25,6 +25,9 @@ add_library(rlbridge_environments OBJECT
   robot_weightlifting.cc
   triple_inverted_pendulum.cc
 )
+# Each source is one component with its own file-private constants (kTwoPi, kJointColour, ...), so
+# a unity build (tools/setup/build.sh) would make them collide: this target compiles file by file.
+set_target_properties(rlbridge_environments PROPERTIES UNITY_BUILD OFF)
 # Eigen: fixed-size state vectors and the small dense solves of environments/numerics/.
 target_link_libraries(rlbridge_environments PUBLIC rlbridge_core Eigen3::Eigen)
 # tinyxml2: the octopus arm's configuration is the benchmark's XML (environments/octopus/configuration.cc).

@@ -13,7 +13,7 @@ namespace rlbridge::proxies {
 
 namespace {
 
-constexpr const char* kProxyName = "rlglue agent proxy";
+constexpr const char* kAgentProxyName = "rlglue agent proxy";
 
 // A reply quoted in an error: whole if short, else its start.
 std::string Quote(const std::string& text) {
@@ -24,7 +24,7 @@ std::string Quote(const std::string& text) {
 }  // namespace
 
 template <class S, class A>
-RLGlueAgent<S, A>::RLGlueAgent() : peer_(wire::Role::kAgent, kProxyName) {}
+RLGlueAgent<S, A>::RLGlueAgent() : peer_(wire::Role::kAgent, kAgentProxyName) {}
 
 template <class S, class A>
 std::uint16_t RLGlueAgent<S, A>::Listen() {
@@ -97,7 +97,7 @@ void RLGlueAgent<S, A>::ExperimentStarted(const EnvironmentDescription<S, A>& de
   try {
     task_spec = EmitTaskSpec(description);
   } catch (const std::invalid_argument& error) {
-    throw std::runtime_error(std::string(kProxyName) + ": the environment's description cannot be written as the " +
+    throw std::runtime_error(std::string(kAgentProxyName) + ": the environment's description cannot be written as the " +
                              "Task Spec 3.0 the remote agent needs (" + error.what() +
                              "); fix the environment's description");
   }
@@ -195,7 +195,7 @@ void RLGlueAgent<S, A>::ExperimentEnded() {
 template <class S, class A>
 const Action<A>& RLGlueAgent<S, A>::GetActionWhenNotLearning(const State<S>& state) {
   if (!peer_.connected())
-    throw std::runtime_error(std::string(kProxyName) + ": policy presentation asked for an action, but no remote "
+    throw std::runtime_error(std::string(kAgentProxyName) + ": policy presentation asked for an action, but no remote "
                              "agent is connected (it connects when the experiment starts); start the run first");
   Hello();
   if (!SupportsPresentation())

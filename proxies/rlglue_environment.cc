@@ -15,7 +15,7 @@ namespace rlbridge::proxies {
 
 namespace {
 
-constexpr const char* kProxyName = "rlglue environment proxy";
+constexpr const char* kEnvironmentProxyName = "rlglue environment proxy";
 
 bool Lists(const std::optional<std::vector<ControlVerb>>& capabilities, ControlVerb verb) {
   if (!capabilities) return false;
@@ -27,7 +27,7 @@ bool Lists(const std::optional<std::vector<ControlVerb>>& capabilities, ControlV
 }  // namespace
 
 template <class S, class A>
-RLGlueEnvironment<S, A>::RLGlueEnvironment() : peer_(wire::Role::kEnvironment, kProxyName) {}
+RLGlueEnvironment<S, A>::RLGlueEnvironment() : peer_(wire::Role::kEnvironment, kEnvironmentProxyName) {}
 
 template <class S, class A>
 std::uint16_t RLGlueEnvironment<S, A>::Listen() {
@@ -92,7 +92,7 @@ void RLGlueEnvironment<S, A>::Connect() const {
                "OBSERVATIONS INTS only, double states DOUBLES only; likewise ACTIONS)");
   }
   try {
-    description_ = DescriptionFromTaskSpec<S, A>(spec, kProxyName);
+    description_ = DescriptionFromTaskSpec<S, A>(spec, kEnvironmentProxyName);
   } catch (const TaskSpecMismatch& mismatch) {
     peer_.Fail(std::string("its task spec cannot be used: ") + mismatch.what(),
                "fix the remote environment's task spec");
@@ -153,7 +153,7 @@ void RLGlueEnvironment<S, A>::ExperimentEnded() {
 
 template <class S, class A>
 std::unique_ptr<Environment<S, A>> RLGlueEnvironment<S, A>::Clone() const {
-  throw std::runtime_error(std::string(kProxyName) + ": policy presentation needs a copy of the environment, but a "
+  throw std::runtime_error(std::string(kEnvironmentProxyName) + ": policy presentation needs a copy of the environment, but a "
                            "remote environment cannot be copied (its state lives in the remote program, and "
                            "sharing it would move the learning episode); run without presentation "
                            "(experiment.presentation_steps=0) or present with a native environment");

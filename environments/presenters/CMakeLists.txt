@@ -19,6 +19,9 @@ add_library(rlbridge_presenters OBJECT
   triple_inverted_pendulum_presenter.cc
   world_view.cc
 )
+# Each source is one component with its own file-private constants (kTwoPi, kJointColour, ...), so
+# a unity build (tools/setup/build.sh) would make them collide: this target compiles file by file.
+set_target_properties(rlbridge_presenters PROPERTIES UNITY_BUILD OFF)
 # Programs link rlbridge_environments themselves (the objects of an OBJECT library reach only
 # targets that link it directly).
 target_link_libraries(rlbridge_presenters PUBLIC rlbridge_core Eigen3::Eigen PkgConfig::Cairo PkgConfig::Png)

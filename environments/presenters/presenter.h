@@ -70,7 +70,7 @@ const Parameter<double>& DoubleParameterOf(const Component& environment, std::st
 #define RLBRIDGE_PRESENTER_CONCAT(a, b) RLBRIDGE_PRESENTER_CONCAT2(a, b)
 // PresenterClass needs a constructor taking `const Component&` (the environment to draw).
 #define RLBRIDGE_REGISTER_PRESENTER(PresenterClass, environment_name)                                       \
-  static const bool RLBRIDGE_PRESENTER_CONCAT(rlbridge_registered_presenter_, __LINE__) =                \
+  static const bool RLBRIDGE_PRESENTER_CONCAT(rlbridge_registered_presenter_, __COUNTER__) =                \
       ::rlbridge::presenters_detail::AddPresenter(                                                        \
           environment_name, [](const ::rlbridge::Component& environment) -> std::unique_ptr<::rlbridge::Presenter> { \
             return std::make_unique<PresenterClass>(environment);                                          \

@@ -17,7 +17,6 @@ namespace {
 using wire::AbstractType;
 
 constexpr int kSteps = 5;
-constexpr int kInitCleanupCycles = 3;
 
 // One observation the battery shows the agent, and the reward that comes with it (agent_step).
 struct Stimulus {

@@ -17,7 +17,6 @@ namespace {
 
 using wire::AbstractType;
 
-constexpr int kInitCleanupCycles = 3;
 
 // What the battery acts with when the spec does not say: one int, 0 or 1 (what the reference
 // codecs' test agents send to "sample task spec" environments).

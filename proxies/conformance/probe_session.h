@@ -99,6 +99,10 @@ inline Outcome Fail(std::string why) { return {Verdict::kFail, std::move(why)}; 
 inline Outcome Skip(std::string why) { return {Verdict::kSkip, std::move(why)}; }
 inline Outcome Refused(std::string why) { return {Verdict::kRefused, std::move(why)}; }
 
+// How often the agent and environment batteries cycle init/cleanup before their episode: enough to
+// catch state kept from one init to the next.
+inline constexpr int kInitCleanupCycles = 3;
+
 struct Check {
   std::string name;
   std::function<Outcome()> run;

@@ -15,7 +15,6 @@ namespace rlbridge::cli {
 namespace {
 
 constexpr int kExitUnfinished = 1;
-constexpr int kExitBadInput = 2;
 
 struct AggregateFlags {
   std::string dir;

@@ -21,8 +21,6 @@
 namespace rlbridge::cli {
 namespace {
 
-constexpr int kExitFailed = 1;
-constexpr int kExitBadInput = 2;
 constexpr const char* kCheckFooter = R"(Start the checker, then point the component under test at the printed port, e.g.
   rlbridge check agent --port 4096 &  RLGLUE_PORT=4096 ./my_agent
 --host/--port: the address of the RL-Glue core, as RLGLUE_HOST/RLGLUE_PORT are for the reference programs;
@@ -46,10 +44,6 @@ struct CheckFlags {
   bool json = false;
   bool widen_extremes = false;
 };
-
-std::chrono::milliseconds Milliseconds(double seconds) {
-  return std::chrono::milliseconds(static_cast<std::int64_t>(seconds * 1000));
-}
 
 int RunCheck(const CheckFlags& flags) {
   conformance::BatteryOptions options;

@@ -46,10 +46,6 @@ struct CoreFlags {
   std::optional<int> ui_port;  // --ui PORT: the sessions as a web page (tools/ui)
 };
 
-std::chrono::milliseconds Milliseconds(double seconds) {
-  return std::chrono::milliseconds(static_cast<std::int64_t>(seconds * 1000.0));
-}
-
 // RLGLUE_PORT as the reference reads it (strtol; 0 or unparsable -> 4096), but a value that is
 // not a port is reported instead of wrapping in a short.
 std::optional<std::uint16_t> PortFromEnvironment() {

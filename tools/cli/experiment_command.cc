@@ -35,8 +35,6 @@
 namespace rlbridge::cli {
 namespace {
 
-constexpr int kExitBadInput = 2;
-constexpr int kExitFailed = 1;
 
 constexpr const char* kExperimentFooter = R"(--host/--port: the address of the RL-Glue core, as RLGLUE_HOST/RLGLUE_PORT are for the reference programs;
   this command is a client of the core, so it connects there (`core` and `check` listen there).

@@ -39,8 +39,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kExitBadInput = 2;
-constexpr int kExitFailed = 1;
 constexpr int kMaxFramesLimit = 100000;    // --max-frames may not ask for more
 constexpr int kStatusBandPixels = 20;      // below the presenter's drawing, for the status line
 constexpr int kMinSceneSide = 16;          // pixels

@@ -28,8 +28,6 @@
 namespace rlbridge::cli {
 namespace {
 
-constexpr int kExitBadInput = 2;
-constexpr int kExitRunFailed = 1;
 
 constexpr const char* kRunFooter = R"(Parameters: --agent.NAME VALUE, --env.NAME VALUE, --experiment.NAME VALUE (or NAME=VALUE),
   or --param PATH=VALUE; `rlbridge list` shows every parameter with its default and bounds.
@@ -122,7 +120,7 @@ int PlotReports(const std::vector<std::filesystem::path>& reports, int runs, con
       StderrLog().info("rlbridge run: not plotted, {}", e.what());
     } catch (const plot::PlotError& e) {
       std::cerr << "rlbridge run: --plot: " << e.what() << "\n";
-      exit_code = kExitRunFailed;
+      exit_code = kExitFailed;
     }
   }
   return exit_code;
@@ -164,7 +162,7 @@ int Run(const RunFlags& flags, const CLI::App& command) {
   } catch (const std::exception& e) {  // a report that could not be aggregated
     progress->Finish();
     std::cerr << "rlbridge run: " << e.what() << "\n";
-    return kExitRunFailed;
+    return kExitFailed;
   }
   progress->Finish();
 
@@ -175,7 +173,7 @@ int Run(const RunFlags& flags, const CLI::App& command) {
   }
   if (const std::string error = outcome.FirstError(); !error.empty()) {
     std::cerr << "rlbridge run: " << error << "; wrote " << Joined(outcome.files) << "\n";
-    return kExitRunFailed;
+    return kExitFailed;
   }
   StderrLog().info("wrote {}", Joined(outcome.files));
   return flags.plot ? PlotReports(reports, runs, agent) : 0;

@@ -26,7 +26,6 @@
 namespace rlbridge::cli {
 namespace {
 
-constexpr int kExitBadInput = 2;
 constexpr int kExitSessionFailed = 1;
 
 constexpr const char* kServeFooter = R"(Parameters of the component: --NAME VALUE or --ROOT.NAME VALUE (ROOT: agent for serve-agent, env

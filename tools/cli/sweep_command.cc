@@ -44,8 +44,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kExitRunFailed = 1;
-constexpr int kExitBadInput = 2;
 
 constexpr const char* kSweepFooter =
     R"(Settings: every --sweep PATH=V1,V2,... is an axis; the settings are the cartesian product of the
@@ -144,7 +142,7 @@ int Finish(const SweepBatch& batch, const fs::path& dir) {
               << "; run the same command again to finish the " << dir.string() << " sweep\n";
     return 128 + signal_number;
   }
-  return batch.failed.empty() ? 0 : kExitRunFailed;
+  return batch.failed.empty() ? 0 : kExitFailed;
 }
 
 int RunLocally(const SweepFlags& flags, const SweepFile& sweep, const fs::path& dir) {
@@ -230,7 +228,7 @@ int Sweep(const SweepFlags& flags, const CLI::App& command) {
     return kExitBadInput;
   } catch (const std::exception& e) {  // sbatch refused, a report that cannot be aggregated
     std::cerr << "rlbridge sweep: " << e.what() << "\n";
-    return kExitRunFailed;
+    return kExitFailed;
   }
 }
 

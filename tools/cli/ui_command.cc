@@ -70,7 +70,6 @@ std::string ListeningUrl(const ui::UiServer& server, const std::string& host) {
   return with(addresses.empty() ? "127.0.0.1" : addresses.front());
 }
 
-constexpr int kExitBadInput = 2;
 
 struct UiFlags {
   std::string host = "127.0.0.1";
