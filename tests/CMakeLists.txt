@@ -3,7 +3,9 @@
 include(GoogleTest)
 
 # The sanitizer runs (tools/setup/test) build only what they run: the test binaries labelled unit
-# or net, which rlbridge_add_test makes this target depend on, and the binary they start.
+# or net, which rlbridge_add_test makes this target depend on, and the binary they start. Tests that
+# count heap allocations per step carry the label allocation instead: that is a property of the
+# Release build (ASan brings its own allocator), and they run in the plain build alone.
 add_custom_target(rlbridge_unit_and_net_tests)
 
 # A test binary linked with GoogleTest's main, registered with CTest one test case at a time.
@@ -14,7 +16,8 @@ function(rlbridge_add_test name)
     add_dependencies(rlbridge_unit_and_net_tests ${name})
   endif()
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
-  target_compile_definitions(${name} PRIVATE RLBRIDGE_SHARED_DIR="${RLBRIDGE_SHARED_DIR}")
+  target_compile_definitions(${name} PRIVATE RLBRIDGE_SHARED_DIR="${RLBRIDGE_SHARED_DIR}"
+                                             RLBRIDGE_SANITIZED=$<BOOL:${RLBRIDGE_SANITIZE}>)  # support/sanitizer_scale.h
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
 endfunction()
 

@@ -11,7 +11,7 @@ rlbridge_add_test(agents_golden_test SOURCES golden_test.cc
   LIBS rlbridge_agents rlbridge_environments rlbridge_core LABELS unit)
 # Own binary: it replaces operator new and malloc to count the actor-critics' allocations per step.
 rlbridge_add_test(agents_allocation_test SOURCES allocation_test.cc
-  LIBS rlbridge_agents rlbridge_environments rlbridge_core LABELS unit)
+  LIBS rlbridge_agents rlbridge_environments rlbridge_core LABELS allocation)
 # The actor-critic with experience replay: replay memory, truncated lambda-estimate, replayed updates.
 rlbridge_add_test(agents_acer_test SOURCES acer_test.cc
   LIBS rlbridge_agents rlbridge_environments rlbridge_core LABELS unit)

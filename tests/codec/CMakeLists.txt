@@ -11,4 +11,4 @@ rlbridge_add_test(taskspec_test
 rlbridge_add_test(wire_replay_tests SOURCES wire_replay_test.cc LIBS rlbridge_codec LABELS unit)
 
 # Replaces the global operator new to count allocations, hence a binary of its own.
-rlbridge_add_test(wire_alloc_tests SOURCES wire_alloc_test.cc LIBS rlbridge_codec LABELS unit)
+rlbridge_add_test(wire_alloc_tests SOURCES wire_alloc_test.cc LIBS rlbridge_codec LABELS allocation)

@@ -8,7 +8,7 @@ rlbridge_add_test(core_q_learning_test SOURCES q_learning_test.cc LIBS rlbridge_
 # Its own operator new counts allocations for the warm-step test.
 rlbridge_add_test(sarsa_test SOURCES sarsa_test.cc LIBS rlbridge_agents rlbridge_environments rlbridge_core LABELS unit)
 # Its own binary: it replaces the global operator new to count allocations.
-rlbridge_add_test(core_allocation_test SOURCES allocation_test.cc LIBS rlbridge_agents rlbridge_environments rlbridge_core LABELS unit)
+rlbridge_add_test(core_allocation_test SOURCES allocation_test.cc LIBS rlbridge_agents rlbridge_environments rlbridge_core LABELS allocation)
 # Reporting, multiple runs and the config file of `rlbridge run`.
 rlbridge_add_test(core_reporting_test SOURCES reporting_test.cc LIBS rlbridge_reporting LABELS unit)
 rlbridge_add_test(core_runs_test SOURCES runs_test.cc LIBS rlbridge_runs LABELS unit)

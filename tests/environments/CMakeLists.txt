@@ -12,7 +12,7 @@ rlbridge_add_test(environments_acrobot_test SOURCES acrobot_test.cc
   LIBS rlbridge_environments rlbridge_proxies LABELS unit)
 # Own binary: it replaces the global operator new to count allocations per step.
 rlbridge_add_test(environments_allocation_test SOURCES allocation_test.cc
-  LIBS rlbridge_environments LABELS unit)
+  LIBS rlbridge_environments LABELS allocation)
 # The real binary serves each environment; `rlbridge check environment` runs its battery against it.
 rlbridge_add_test(environments_serve_process_test
   SOURCES serve_process_test.cc ${PROJECT_SOURCE_DIR}/tests/check/check_process.cc
@@ -28,7 +28,7 @@ rlbridge_add_test(environments_continuous_labyrinth_test SOURCES continuous_laby
 rlbridge_add_test(environments_triple_inverted_pendulum_test SOURCES triple_inverted_pendulum_test.cc
   LIBS rlbridge_environments rlbridge_core LABELS unit)
 rlbridge_add_test(environments_b_allocation_test SOURCES environments_b_allocation_test.cc
-  LIBS rlbridge_environments rlbridge_core LABELS unit)
+  LIBS rlbridge_environments rlbridge_core LABELS allocation)
 # Each environment served by `rlbridge serve-env` passes `rlbridge check environment`.
 rlbridge_add_test(environments_b_served_test
   SOURCES environments_b_served_test.cc ${PROJECT_SOURCE_DIR}/tests/check/check_process.cc
@@ -40,7 +40,7 @@ rlbridge_add_test(environments_half_cheetah_test SOURCES half_cheetah_test.cc
   LIBS rlbridge_environments rlbridge_core LABELS unit)
 # Own binary: it replaces operator new and malloc to count allocations per step.
 rlbridge_add_test(environments_half_cheetah_allocation_test SOURCES half_cheetah_allocation_test.cc
-  LIBS rlbridge_agents rlbridge_environments rlbridge_core LABELS unit)
+  LIBS rlbridge_agents rlbridge_environments rlbridge_core LABELS allocation)
 # `rlbridge serve-env half-cheetah` passes `rlbridge check environment`; the Python peer's agent runs on it.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 rlbridge_add_test(environments_half_cheetah_served_test
@@ -56,7 +56,7 @@ rlbridge_add_test(environments_octopus_soak_test SOURCES octopus_soak_test.cc
   LIBS rlbridge_environments rlbridge_core LABELS slow)
 # Own binary: it replaces operator new and malloc to count allocations per step of a whole run.
 rlbridge_add_test(environments_octopus_allocation_test SOURCES octopus_allocation_test.cc
-  LIBS rlbridge_agents rlbridge_environments rlbridge_core LABELS unit)
+  LIBS rlbridge_agents rlbridge_environments rlbridge_core LABELS allocation)
 # The served arm against `rlbridge check environment` and the Python peer, and `rlbridge run` on it.
 rlbridge_add_test(environments_octopus_served_test
   SOURCES octopus_served_test.cc ${PROJECT_SOURCE_DIR}/tests/check/check_process.cc
@@ -70,7 +70,7 @@ rlbridge_add_test(environments_double_inverted_pendulum_test SOURCES double_inve
 rlbridge_add_test(environments_coffee_test SOURCES coffee_test.cc
   LIBS rlbridge_environments rlbridge_core LABELS unit)
 rlbridge_add_test(environments_paper_allocation_test SOURCES paper_environments_allocation_test.cc
-  LIBS rlbridge_environments rlbridge_core LABELS unit)
+  LIBS rlbridge_environments rlbridge_core LABELS allocation)
 rlbridge_add_test(environments_paper_served_test
   SOURCES paper_environments_served_test.cc ${PROJECT_SOURCE_DIR}/tests/check/check_process.cc
   LIBS nlohmann_json::nlohmann_json LABELS net)
@@ -80,7 +80,7 @@ add_dependencies(environments_paper_served_test rlbridge)
 rlbridge_add_test(environments_classic_control_test SOURCES classic_control_test.cc
   LIBS rlbridge_environments rlbridge_core LABELS unit)
 rlbridge_add_test(environments_classic_control_allocation_test SOURCES classic_control_allocation_test.cc
-  LIBS rlbridge_environments rlbridge_core LABELS unit)
+  LIBS rlbridge_environments rlbridge_core LABELS allocation)
 # The oracle: this harness steps the C++ environments from a plan, the Python test steps Gymnasium
 # itself (from the project venv) from the same states and seeds and compares every number.
 add_executable(classic_control_oracle classic_control_oracle.cc)

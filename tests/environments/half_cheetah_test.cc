@@ -12,6 +12,7 @@
 
 #include "core/rng.h"
 #include "tests/environments/golden_trace.h"
+#include "tests/support/sanitizer_scale.h"
 
 namespace rlbridge {
 namespace {
@@ -111,7 +112,7 @@ TEST(HalfCheetahTest, RandomActionsKeepTheStateFiniteAndTheBodyAboveTheGround) {
   constexpr double kGroundSlack = 1e-3;  // m
   double lowest = std::numeric_limits<double>::infinity();
   long steps = 0;
-  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+  for (std::uint64_t seed = 1; seed <= static_cast<std::uint64_t>(testing::UnderSanitizers(5)); ++seed) {
     HalfCheetah cheetah;
     SeededRng policy(seed, "agent");
     Action<double> action(6);
@@ -140,7 +141,7 @@ TEST(HalfCheetahTest, RandomActionsKeepTheStateFiniteAndTheBodyAboveTheGround) {
     }
     EXPECT_EQ(cheetah.Reported().Find("solver_give_ups")->read().value(), 0) << "seed " << seed;
   }
-  EXPECT_EQ(steps, 100'000);
+  EXPECT_EQ(steps, testing::UnderSanitizers(5) * 20'000);
   std::printf("lowest joint over %ld random steps: y = %.3g m\n", steps, lowest);
 }
 

@@ -10,6 +10,7 @@
 #include "proxies/description_taskspec.h"
 #include "tests/core/scripted_rng.h"
 #include "tests/environments/golden_trace.h"
+#include "tests/support/sanitizer_scale.h"
 
 namespace rlbridge {
 namespace {
@@ -167,7 +168,7 @@ TEST(RobotWeightliftingPhysics, LongRandomRunsGiveNoNaNAndRewardsInsideTheDescri
   std::uniform_real_distribution<double> torque(-50, 50);
   env.StartEpisode();
   int crashes = 0;
-  for (int step = 0; step < 100000; ++step) {
+  for (long step = 0; step < testing::UnderSanitizers(100000); ++step) {
     const double reward = env.PerformAction(Torques(torque(random), torque(random), torque(random)));
     ASSERT_FALSE(std::isnan(reward)) << "step " << step;
     ASSERT_GE(reward, *description.reward.min) << "step " << step;
@@ -175,7 +176,7 @@ TEST(RobotWeightliftingPhysics, LongRandomRunsGiveNoNaNAndRewardsInsideTheDescri
     for (double v : env.CurrentState().Values()) ASSERT_FALSE(std::isnan(v)) << "step " << step;
     if (env.CurrentState().IsTerminal()) env.StartEpisode(), ++crashes;
   }
-  EXPECT_GT(crashes, 100);
+  EXPECT_GT(crashes, testing::UnderSanitizers(100));
 }
 
 // The arm folded back through its own first link is a crash, even inside max_arc.

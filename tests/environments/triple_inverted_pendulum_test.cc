@@ -9,6 +9,7 @@
 
 #include "core/rng.h"
 #include "tests/environments/golden_trace.h"
+#include "tests/support/sanitizer_scale.h"
 
 namespace rlbridge {
 namespace {
@@ -159,7 +160,7 @@ void RandomRun(bool bang_bang) {
   const auto d = pendulum.Description();
   double force = 0;
   int episodes = 0;
-  for (int t = 0; t < 100000; ++t) {
+  for (long t = 0; t < testing::UnderSanitizers(100000); ++t) {
     if (pendulum.CurrentState().IsTerminal()) pendulum.StartEpisode(), ++episodes;
     if (!bang_bang) {
       force = -30 + 60 * policy.NextDouble();
@@ -181,7 +182,7 @@ void RandomRun(bool bang_bang) {
       for (int i = 4; i < 8; ++i) EXPECT_LT(std::abs(s[i]), 0.5 * *d.state.dimensions[i].max) << "t=" << t << " s" << i;
     }
   }
-  EXPECT_GT(episodes, 100);
+  EXPECT_GT(episodes, testing::UnderSanitizers(100));
 }
 
 TEST(TripleInvertedPendulumTest, UniformRandomCommandsKeepEveryStateInsideTheDescription) { RandomRun(false); }

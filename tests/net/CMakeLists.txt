@@ -15,8 +15,17 @@ add_library(rlbridge_net_test_support STATIC
   support/trace_replay.cc
 )
 target_link_libraries(rlbridge_net_test_support PUBLIC rlbridge_client nlohmann_json::nlohmann_json)
+# The rlbridge these tests start: this build's, or the one RLBRIDGE_TEST_BINARY names. The TSan run
+# (tools/setup/test) starts the ASan build's, so that TSan covers the tests' own threads and the
+# in-process server (server_unit_*) without compiling the whole binary a third time.
+set(RLBRIDGE_TEST_BINARY "" CACHE FILEPATH "The rlbridge binary tests/net starts (empty: this build's)")
+if(RLBRIDGE_TEST_BINARY)
+  set(tested_rlbridge ${RLBRIDGE_TEST_BINARY})
+else()
+  set(tested_rlbridge $<TARGET_FILE:rlbridge>)
+endif()
 target_compile_definitions(rlbridge_net_test_support PUBLIC
-  RLBRIDGE_BINARY="$<TARGET_FILE:rlbridge>" RLBRIDGE_SHARED_DIR="${RLBRIDGE_SHARED_DIR}")
+  RLBRIDGE_BINARY="${tested_rlbridge}" RLBRIDGE_SHARED_DIR="${RLBRIDGE_SHARED_DIR}")
 add_executable(rlbridge_test_peer support/test_peer_main.cc)
 target_link_libraries(rlbridge_test_peer PRIVATE rlbridge_net_test_support)
 
@@ -28,7 +37,10 @@ target_compile_definitions(net_fault_tests PRIVATE RLBRIDGE_TEST_PEER="$<TARGET_
 rlbridge_add_test(net_sessions_tests SOURCES sessions_test.cc
   LIBS rlbridge_net_test_support LABELS net)
 foreach(t net_conformance_tests net_fault_tests net_sessions_tests)
-  add_dependencies(${t} rlbridge rlbridge_test_peer)
+  add_dependencies(${t} rlbridge_test_peer)
+  if(NOT RLBRIDGE_TEST_BINARY)
+    add_dependencies(${t} rlbridge)
+  endif()
 endforeach()
 
 # In-process CoreServer tests (codec/net) with scripted peers over loopback, and its pure parts.

@@ -11,7 +11,7 @@ rlbridge_add_test(proxies_serve_adapter_tests
 # Own binary: it replaces the global operator new to count allocations.
 rlbridge_add_test(proxies_serve_allocation_tests
   SOURCES serve_allocation_test.cc
-  LIBS rlbridge_proxies rlbridge_agents rlbridge_environments LABELS unit)
+  LIBS rlbridge_proxies rlbridge_agents rlbridge_environments LABELS allocation)
 # The served agent through codec/client's real socket loop, against an in-test acceptor.
 rlbridge_add_test(proxies_serve_socket_tests
   SOURCES serve_socket_test.cc
@@ -51,4 +51,4 @@ rlbridge_add_test(proxies_rlglue_bench_tests
 # Own binary: it replaces the global operator new to count the proxies' allocations per step.
 rlbridge_add_test(proxies_rlglue_allocation_tests
   SOURCES rlglue_allocation_test.cc
-  LIBS rlbridge_proxies rlbridge_client LABELS net)
+  LIBS rlbridge_proxies rlbridge_client LABELS allocation)

@@ -12,4 +12,4 @@ rlbridge_add_test(core_ui_tests SOURCES core_ui_test.cc
 add_dependencies(core_ui_tests rlbridge)
 
 rlbridge_add_test(ui_allocation_tests SOURCES ui_allocation_test.cc
-  LIBS rlbridge_ui rlbridge_agents rlbridge_environments rlbridge_presenters LABELS unit)
+  LIBS rlbridge_ui rlbridge_agents rlbridge_environments rlbridge_presenters LABELS allocation)
