@@ -77,6 +77,10 @@ class Environment : public Component {
   // Returns the reward and updates the current state (terminal flag included).
   virtual double PerformAction(const Action<A>& action) = 0;
   virtual const State<S>& CurrentState() const { return current_state_; }
+  // True after a step that cut the episode short without reaching a terminal state (Gymnasium's
+  // `truncated`, e.g. a TimeLimit wrapper around a Python environment): the experiment then ends the
+  // episode as it does at its own step limit. Native environments leave that to the experiment.
+  virtual bool EpisodeTruncated() const { return false; }
   virtual void ExperimentEnded() {}
   // An independent copy for policy presentation: a fresh instance of the same registered class with
   // the same parameter values (dotRL's Clone, §2.1). Unregistered classes override it.

@@ -186,7 +186,8 @@ void Experiment<S, A>::Step() {
 
 template <class S, class A>
 bool Experiment<S, A>::IsEndOfEpisode() const {
-  return sample_.IsTerminal() || (episode_step_limit_ > 0 && episode_step_ >= episode_step_limit_) ||
+  return sample_.IsTerminal() || environment_->EpisodeTruncated() ||
+         (episode_step_limit_ > 0 && episode_step_ >= episode_step_limit_) ||
          (total_step_limit_ > 0 && total_steps_ >= total_step_limit_);
 }
 

@@ -56,6 +56,9 @@ rlbridge_add_python_test(python_codec_pip_install ${pip_python} "python"
 if(TARGET _native)
   set(native_env PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR} RLBRIDGE_NATIVE_DIR=$<TARGET_FILE_DIR:_native>
       PYTHONDONTWRITEBYTECODE=1)
+  if(TARGET rlbridge)  # the CLI, whose `rlbridge run` reports rlbridge.run's must equal
+    list(APPEND native_env RLBRIDGE_CLI=$<TARGET_FILE:rlbridge>)
+  endif()
   if(TARGET rlbridge_test_plugin_corridor)
     list(APPEND native_env RLBRIDGE_TEST_PLUGIN=$<TARGET_FILE:rlbridge_test_plugin_corridor>)
   endif()
@@ -64,6 +67,12 @@ if(TARGET _native)
            COMMAND ${RLBRIDGE_VENV_PYTHON} -m pytest -q -p no:cacheprovider ${test_dir}/native_module
            WORKING_DIRECTORY ${test_dir}/native_module)
   set_tests_properties(python_native_module PROPERTIES LABELS "python" ENVIRONMENT "${native_env}")
+  # rlbridge.run's neural actor-critic learning Gymnasium's own CartPole-v1 over several seeds.
+  add_test(NAME python_native_agent_learning
+           COMMAND ${RLBRIDGE_VENV_PYTHON} -m pytest -q -p no:cacheprovider ${test_dir}/native_learning
+           WORKING_DIRECTORY ${test_dir}/native_learning)
+  set_tests_properties(python_native_agent_learning PROPERTIES LABELS "python;learning" TIMEOUT 120
+                       ENVIRONMENT "${native_env}")
   # `pip install --no-build-isolation .` of the repository into a fresh venv (the project venv's
   # packages as its build and run dependencies), reusing BUILD/skbuild, the build folder the setup
   # scripts' install leaves; then `gymnasium.make("rlbridge/grid-v0")` in a fresh interpreter.

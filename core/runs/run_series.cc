@@ -74,7 +74,8 @@ std::unique_ptr<RunSeries::PreparedRun> RunSeries::Prepare(int run) const {
   config.seed = prepared->seed;
   config.parameters = plan_.parameters;
   config.problem_type = plan_.problem_type;
-  prepared->experiment = MakeExperiment(plan_.agent, plan_.environment, std::move(config));
+  prepared->experiment = plan_.make_experiment ? plan_.make_experiment(std::move(config))
+                                               : MakeExperiment(plan_.agent, plan_.environment, std::move(config));
   const ExperimentRunner& experiment = *prepared->experiment;
   const ReportSources sources{RequireSource(experiment, "experiment"), RequireSource(experiment, "agent"),
                               RequireSource(experiment, "environment"), experiment.AgentName(),

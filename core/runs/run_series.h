@@ -31,6 +31,10 @@ struct SeriesPlan {
   int threads = 0;  // 0: DefaultRunThreads(runs)
   std::vector<ReportSpec> reports;
   std::optional<ProblemType> problem_type = std::nullopt;  // ExperimentConfig::problem_type
+  // Builds each run's experiment instead of MakeExperiment(agent, environment, config): for a
+  // caller whose environment is not in the registry (a Python one, python/native/run_bindings.cc).
+  // `agent` and `environment` then only name the setting.
+  std::function<std::unique_ptr<ExperimentRunner>(ExperimentConfig config)> make_experiment = nullptr;
 };
 
 struct RunRecord {

@@ -28,7 +28,9 @@ set_target_properties(rlbridge_core rlbridge_agent_tools PROPERTIES POSITION_IND
 set_target_properties(rlbridge_environments rlbridge_agents rlbridge_presenters PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 nanobind_add_module(_native NB_STATIC
+  agent_bindings.cc
   module.cc
+  native_agent.cc
   native_environment.cc
   native_vector_environment.cc
   registry_bindings.cc

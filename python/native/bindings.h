@@ -7,5 +7,6 @@ namespace rlbridge::python {
 
 void BindRegistry(nanobind::module_& module);     // registry_bindings.cc
 void BindEnvironments(nanobind::module_& module); // module.cc
+void BindAgents(nanobind::module_& module);       // agent_bindings.cc: rlbridge.Agent, rlbridge.run
 
 }  // namespace rlbridge::python

@@ -213,4 +213,5 @@ NB_MODULE(_native, module) {
   module.doc() = "rlbridge's registry and environments, native (the Python package rlbridge wraps them for Gymnasium)";
   rlbridge::python::BindRegistry(module);
   rlbridge::python::BindEnvironments(module);
+  rlbridge::python::BindAgents(module);
 }

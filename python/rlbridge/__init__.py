@@ -24,12 +24,15 @@ from rlbridge._registry import components, environments, load_plugin, parameters
 from rlbridge.registration import gymnasium_id, register_environments  # noqa: E402
 
 __all__ = [
+    "Agent",
+    "RunResult",
     "components",
     "environments",
     "gymnasium_id",
     "load_plugin",
     "parameters_to_text",
     "register_environments",
+    "run",
 ]
 
 
@@ -55,4 +58,13 @@ def __getattr__(name: str):
         from rlbridge.vector import RlbridgeVectorEnv
 
         return RlbridgeVectorEnv
+    if name == "Agent":
+        from rlbridge.agent import Agent
+
+        return Agent
+    if name in ("run", "RunResult", "RunRecord"):
+        # Not "rlbridge.run": importing a submodule of that name would shadow the function.
+        from rlbridge import runs as run_module
+
+        return getattr(run_module, name)
     raise AttributeError(f"module 'rlbridge' has no attribute '{name}'")

@@ -56,3 +56,120 @@ def flat_actions(space: spaces.Space, action: Any, batch: int | None, who: str) 
 def _show(action: Any) -> str:
     text = repr(action)
     return text if len(text) <= 80 else text[:77] + "..."
+
+
+# ------------------------------------------------------------------------------------------------
+# Any Gymnasium space -> an rlbridge description (rlbridge.Agent, rlbridge.run). The rules are
+# rlglue.gymnasium.spaces' (the RL-Glue bridge's task specs), kept here too because the rlbridge
+# wheel does not ship rlglue; tests/native_module/test_agent_spaces.py checks that both agree:
+#
+#     Discrete(n, start)           one int dimension [start, start+n-1]
+#     MultiDiscrete(nvec, start)   one int dimension per element, C order
+#     MultiBinary(n)               int dimensions [0, 1]
+#     Box, floating dtype          one double dimension per element, C order (any rank: flattened),
+#                                  +-inf kept as unknown bounds
+#     Box, integer dtype           int dimensions, bounds clipped to 32 bits
+#     Dict / Tuple of float Boxes  doubles of gymnasium.spaces.flatten (a concatenation)
+#     anything else                ValueError naming the space (Text, Graph, Sequence, a Dict
+#                                  holding a Discrete, ...)
+
+INT32_MIN, INT32_MAX = -(2 ** 31), 2 ** 31 - 1
+
+
+def _bound(value: float) -> float | None:
+    return None if not np.isfinite(value) else float(value)
+
+
+class FlatSpace:
+    """One Gymnasium space as rlbridge sees it: ``element`` ("int" or "double"), ``bounds`` (one
+    (low, high) per dimension, None where unknown), and its values to and from flat arrays."""
+
+    def __init__(self, space: spaces.Space, role: str) -> None:
+        self.space, self.role = space, role
+        self._nested = False
+        if isinstance(space, spaces.Discrete):
+            start = int(space.start)
+            self.element, self.bounds = "int", [(start, start + int(space.n) - 1)]
+        elif isinstance(space, spaces.MultiDiscrete):
+            start = np.broadcast_to(space.start, space.nvec.shape).ravel()
+            self.element = "int"
+            self.bounds = [(int(lo), int(lo + n - 1)) for lo, n in zip(start, space.nvec.ravel())]
+        elif isinstance(space, spaces.MultiBinary):
+            self.element, self.bounds = "int", [(0, 1)] * int(np.prod(space.shape))
+        elif isinstance(space, spaces.Box) and np.issubdtype(space.dtype, np.floating):
+            self.element = "double"
+            self.bounds = [(_bound(lo), _bound(hi)) for lo, hi in zip(space.low.ravel(), space.high.ravel())]
+        elif isinstance(space, spaces.Box) and np.issubdtype(space.dtype, np.integer):
+            self.element = "int"
+            self.bounds = [(int(max(lo, INT32_MIN)), int(min(hi, INT32_MAX)))
+                           for lo, hi in zip(space.low.ravel(), space.high.ravel())]
+        elif isinstance(space, (spaces.Dict, spaces.Tuple)) and _float_boxes_only(space):
+            flat = spaces.flatten_space(space)
+            self.element, self._nested = "double", True
+            self.bounds = [(_bound(lo), _bound(hi)) for lo, hi in zip(flat.low, flat.high)]
+        else:
+            raise ValueError(
+                f"the {role} space {space} ({type(space).__name__}) has no rlbridge description: rlbridge "
+                f"has int and double dimensions only (Discrete, MultiDiscrete, MultiBinary, Box, and Dict/Tuple "
+                f"of float Boxes, flattened); wrap the environment so that its {role}s are arrays")
+        if not self.bounds:
+            raise ValueError(f"the {role} space {space} has no elements")
+        self.dtype = np.int64 if self.element == "int" else np.float64
+
+    def flatten(self, value: Any, who: str) -> np.ndarray:
+        """``value`` as the contiguous 1-D int64/float64 array the native side reads. TypeError for
+        a wrong dtype, ValueError for a wrong shape; the native side checks NaN and the bounds."""
+        if self._nested:
+            try:
+                value = spaces.flatten(self.space, value)
+            except (KeyError, TypeError, ValueError, IndexError) as error:
+                raise ValueError(f"{who}: {self.role} {_show(value)} does not fit {self.space}: {error}") from None
+        array = np.asarray(value)
+        kinds = "iub" if self.element == "int" else "iuf"
+        if array.dtype.kind not in kinds:
+            raise TypeError(f"{who}: a {self.role} of {self.space} must be "
+                            f"{'integer' if self.element == 'int' else 'a number'}, got {array.dtype} {_show(value)}")
+        if array.size != len(self.bounds) or (array.shape != self.space.shape and array.ndim > 0 and not self._nested):
+            raise ValueError(f"{who}: {self.role} shape {array.shape} does not fit {self.space} "
+                             f"(expected {self.space.shape}): {_show(value)}")
+        return np.ascontiguousarray(array, dtype=self.dtype).reshape(-1)
+
+    def unflatten(self, flat: np.ndarray) -> Any:
+        """A flat native array as an element of the space: an int for Discrete, else an ndarray of
+        the space's dtype and shape (a dict/tuple for Dict/Tuple)."""
+        if isinstance(self.space, spaces.Discrete):
+            return int(flat[0])
+        if self._nested:
+            return spaces.unflatten(self.space, np.asarray(flat, dtype=np.float64))
+        return np.asarray(flat, dtype=self.space.dtype).reshape(self.space.shape)
+
+
+def _float_boxes_only(space: spaces.Space) -> bool:
+    if isinstance(space, spaces.Box):
+        return np.issubdtype(space.dtype, np.floating)
+    if isinstance(space, (spaces.Dict, spaces.Tuple)):
+        subs = space.spaces.values() if isinstance(space, spaces.Dict) else space.spaces
+        return all(_float_boxes_only(sub) for sub in subs)
+    return False
+
+
+def description_from(observation_space: spaces.Space, action_space: spaces.Space,
+                     reward_range: tuple[float, float] | None = None,
+                     discount: float = 1.0) -> tuple[dict, FlatSpace, FlatSpace]:
+    """The rlbridge description of a pair of Gymnasium spaces (the problem type picks the agent's
+    registration: "int-int", "double-int" or "double-double"), and the two FlatSpaces. ValueError
+    names a space without a description, or a pair that is no rlbridge problem type."""
+    observation = FlatSpace(observation_space, "observation")
+    action = FlatSpace(action_space, "action")
+    if observation.element == "int" and action.element == "double":
+        raise ValueError(f"int observations ({observation_space}) with double actions ({action_space}) are no rlbridge "
+                         f"problem type (int-int, double-int, double-double); give the observations a float Box")
+    low, high = reward_range if reward_range is not None else (-np.inf, np.inf)
+    description = {
+        "problem_type": f"{observation.element}-{action.element}",
+        "observation": observation.bounds,
+        "action": action.bounds,
+        "reward": (_bound(low), _bound(high)),
+        "discount": float(discount),
+    }
+    return description, observation, action
