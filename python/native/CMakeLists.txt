@@ -24,7 +24,7 @@ find_package(nanobind CONFIG REQUIRED)
 
 # The libraries go into a shared object, so their code must be position independent (Debian's
 # default -fPIE is not enough for a shared library).
-set_target_properties(rlbridge_core rlbridge_agent_tools PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(rlbridge_core rlbridge_agent_tools rlbridge_runs rlbridge_reporting PROPERTIES POSITION_INDEPENDENT_CODE ON)
 set_target_properties(rlbridge_environments rlbridge_agents rlbridge_presenters PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 nanobind_add_module(_native NB_STATIC
@@ -35,7 +35,8 @@ nanobind_add_module(_native NB_STATIC
   native_vector_environment.cc
   registry_bindings.cc
 )
-target_link_libraries(_native PRIVATE rlbridge_environments rlbridge_presenters rlbridge_agents rlbridge_core)
+# rlbridge_runs: rlbridge.run's RunSeries, the same runs and report files as `rlbridge run`.
+target_link_libraries(_native PRIVATE rlbridge_runs rlbridge_environments rlbridge_presenters rlbridge_agents rlbridge_core)
 # nanobind hides the module's own symbols; the rlbridge libraries linked in keep default visibility,
 # so a plugin loaded later (rlbridge.load_plugin) binds to this module's one registry.
 set_target_properties(_native PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/rlbridge)

@@ -39,9 +39,11 @@ DescriptionOfSpaces SpacesFrom(const nb::dict& description) {
                              bounds(nb::cast<Bounds>(description["observation"])),
                              bounds(nb::cast<Bounds>(description["action"])),
                              {},
-                             nb::cast<double>(description["discount"])};
+                             nb::cast<double>(description["discount"]),
+                             {}};
   const auto reward = nb::cast<std::pair<std::optional<double>, std::optional<double>>>(description["reward"]);
   spaces.reward = {reward.first, reward.second};
+  spaces.observation_stats = nb::cast<std::vector<std::pair<double, double>>>(description["observation_stats"]);
   if (spaces.observation.empty() || spaces.action.empty())
     throw std::invalid_argument("an observation or action space without elements has no rlbridge description");
   return spaces;

@@ -64,7 +64,11 @@ class TypedAgent final : public NativeAgent {
     sample_.previous_state.Resize(Spaces().observation.size());
     sample_.current_state.Resize(Spaces().observation.size());
     sample_.action.Resize(Spaces().action.size());
-    agent_->ExperimentStarted(DescriptionFrom<S, A>(Spaces()));
+    try {
+      agent_->ExperimentStarted(DescriptionFrom<S, A>(Spaces()));
+    } catch (const std::runtime_error& error) {  // the description does not suit the agent: bad input
+      throw std::invalid_argument(error.what());
+    }
   }
 
   Component& Agent() override { return *agent_; }
@@ -127,6 +131,10 @@ template <class S, class A>
 EnvironmentDescription<S, A> DescriptionFrom(const DescriptionOfSpaces& spaces) {
   EnvironmentDescription<S, A> description;
   description.state = SpaceFrom<S>(spaces.observation, "observation");
+  for (std::size_t i = 0; i < spaces.observation_stats.size() && i < description.state.dimensions.size(); ++i) {
+    description.state.dimensions[i].average = spaces.observation_stats[i].first;
+    description.state.dimensions[i].standard_deviation = spaces.observation_stats[i].second;
+  }
   description.action = SpaceFrom<A>(spaces.action, "action");
   description.reward.min = spaces.reward.min;
   description.reward.max = spaces.reward.max;

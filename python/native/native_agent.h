@@ -25,6 +25,8 @@ struct DescriptionOfSpaces {
   std::vector<Bound> action;
   Bound reward;
   double discount = 1;
+  // (average, standard deviation) per observation element, or empty: unknown.
+  std::vector<std::pair<double, double>> observation_stats;
 };
 
 // The registry's EnvironmentDescription of those bounds (int bounds must be whole numbers).

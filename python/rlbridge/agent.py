@@ -1,7 +1,8 @@
 """A registered rlbridge agent in a Python loop, with the paper's calls (COMPONENTS.md §2.4).
 
 >>> env = gymnasium.make("CartPole-v1")
->>> agent = rlbridge.Agent("actor-critic", env.observation_space, env.action_space, seed=0, discount=0.99)
+>>> agent = rlbridge.Agent("actor-critic", env.observation_space, env.action_space, seed=0, discount=0.99,
+...                        observation_stats=[(0, 0.1), (0, 0.5), (0, 0.1), (0, 0.5)])
 >>> observation, _ = env.reset(seed=0)
 >>> agent.episode_started(observation)
 >>> action = agent.get_action_when_learning(observation)
@@ -11,7 +12,7 @@
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, Sequence
 
 import numpy as np
 from gymnasium import spaces
@@ -28,7 +29,10 @@ class Agent:
     name or value raises ValueError with the CLI's message).
 
     The experiment starts at construction (the agent's ExperimentStarted with the spaces' description;
-    ``reward_range`` and ``discount`` complete it); ``experiment_ended()`` ends it. ``seed`` seeds the
+    ``reward_range``, ``env_discount`` (the environment's described discount; ``discount`` is
+    the agent's parameter) and ``observation_stats``, an (average, standard deviation) per
+    observation element, complete it: the neural agents normalise their inputs by those, or by
+    finite bounds, and refuse a Box with an infinite bound without them); ``experiment_ended()`` ends it. ``seed`` seeds the
     agent's random stream as ``rlbridge run --seed`` does (None: a fresh one).
 
     Observations and actions are elements of the spaces: an int for Discrete, arrays otherwise.
@@ -37,9 +41,10 @@ class Agent:
 
     def __init__(self, name: str, observation_space: spaces.Space, action_space: spaces.Space,
                  seed: int | None = None, *, reward_range: tuple[float, float] | None = None,
-                 discount: float = 1.0, **parameters: Any) -> None:
+                 env_discount: float = 1.0, observation_stats: Sequence[tuple[float, float]] | None = None,
+                 **parameters: Any) -> None:
         description, self._observation, self._action = description_from(observation_space, action_space,
-                                                                         reward_range, discount)
+                                                                         reward_range, env_discount, observation_stats)
         if seed is None:
             seed = int(np.random.SeedSequence().entropy) % 2**64
         elif not isinstance(seed, (int, np.integer)) or seed < 0:

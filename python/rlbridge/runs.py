@@ -18,7 +18,8 @@ import numpy as np
 
 from rlbridge import _native
 from rlbridge._registry import parameters_to_text
-from rlbridge.spaces import FlatSpace, description_from
+from rlbridge.agent import Agent
+from rlbridge.spaces import FlatSpace, description_from, estimate_observation_stats
 
 
 @dataclass
@@ -46,7 +47,7 @@ class RunResult:
 def run(env: Any, agent: str = "actor-critic", episodes: int | None = None, total_steps: int | None = None,
         max_steps: int | None = None, seed: int = 0, runs: int = 1, report: str | Sequence[str] | None = None,
         out: str | os.PathLike[str] | None = None, agent_parameters: dict[str, Any] | None = None,
-        **kwargs: Any) -> RunResult:
+        observation_stats: int | Sequence[tuple[float, float]] | None = None, **kwargs: Any) -> RunResult:
     """Runs ``agent`` (a registered name) on ``env`` in the native loop and writes the reports.
 
     * ``env``: a ``gymnasium.Env``, a Gymnasium id (``gymnasium.make`` per run) or a callable making
@@ -59,17 +60,33 @@ def run(env: Any, agent: str = "actor-critic", episodes: int | None = None, tota
     * ``report``: one or more ``--report`` specs (default ``file=episodes.csv,every=episode,...``),
       relative files inside ``out`` (default: the current folder; existing files are replaced).
     * Agent parameters: ``agent_parameters={...}`` and/or keyword arguments, as ``--agent.NAME VALUE``.
+    * ``observation_stats``: (average, standard deviation) per observation element, for the agents
+      that normalise their inputs (the neural ones refuse an infinite Box bound without them), or N
+      to estimate them from N random steps first (rlglue.gymnasium's ``--stats-steps``).
 
     Returns a RunResult; raises ValueError for bad input before any run starts, the environment's own
     exception (with a note saying where) if it raised, KeyboardInterrupt after Ctrl-C (the reports
     keep the complete rows), and RuntimeError if the agent failed.
     """
+    if not isinstance(runs, int) or runs < 1:
+        raise ValueError(f"runs must be an int of at least 1, not {runs!r}")
+    if not isinstance(seed, (int, np.integer)) or seed < 0:
+        raise ValueError(f"seed must be a non-negative int, not {seed!r}")
+    parameters = {**(agent_parameters or {}), **kwargs}
     make = _env_maker(env, runs)
     probe = make()
+    if isinstance(observation_stats, (int, np.integer)) and not isinstance(observation_stats, bool):
+        steps = _count(observation_stats, "observation_stats")
+        observation_stats = estimate_observation_stats(probe, FlatSpace(probe.observation_space, "observation"),
+                                                       steps, int(seed))
     description, observation_space, action_space = description_from(
-        probe.observation_space, probe.action_space, getattr(probe, "reward_range", None))
+        probe.observation_space, probe.action_space, getattr(probe, "reward_range", None),
+        observation_stats=observation_stats)
+    # The agent once on these spaces with these parameters: a bad name, parameter or description
+    # raises ValueError here, before any file is written.
+    Agent(agent, probe.observation_space, probe.action_space, seed=int(seed), observation_stats=observation_stats,
+          **parameters)
     name = probe.spec.id if probe.spec is not None else type(probe.unwrapped).__name__
-    parameters = {**(agent_parameters or {}), **kwargs}
     pairs = [(f"agent.{key}", text) for key, text in parameters_to_text(parameters).items()]
     pairs.append(("experiment.steps_per_episode", str(_count(max_steps, "max_steps", 0))))
     if episodes is not None:
@@ -78,10 +95,6 @@ def run(env: Any, agent: str = "actor-critic", episodes: int | None = None, tota
         pairs.append(("experiment.episodes", "0"))
     if total_steps is not None:
         pairs.append(("experiment.total_steps", str(_count(total_steps, "total_steps"))))
-    if not isinstance(runs, int) or runs < 1:
-        raise ValueError(f"runs must be an int of at least 1, not {runs!r}")
-    if not isinstance(seed, (int, np.integer)) or seed < 0:
-        raise ValueError(f"seed must be a non-negative int, not {seed!r}")
     reports = [report] if isinstance(report, str) else list(report or [])
     if out is not None:
         Path(out).mkdir(parents=True, exist_ok=True)
@@ -89,7 +102,7 @@ def run(env: Any, agent: str = "actor-critic", episodes: int | None = None, tota
     envs = {"first": probe}
 
     def make_env(run_seed: int):
-        environment = envs.pop("first", None) or make()
+        environment = envs.pop("first") if "first" in envs else make()
         return _callables(environment, observation_space, action_space)
 
     outcome = _native.run_with_python_environment(agent, name, description, make_env, pairs, int(seed), runs,

@@ -144,6 +144,22 @@ class FlatSpace:
         return np.asarray(flat, dtype=self.space.dtype).reshape(self.space.shape)
 
 
+def estimate_observation_stats(env: Any, observation: FlatSpace, steps: int, seed: int = 0) -> list[tuple[float, float]]:
+    """Average and standard deviation of each observation element over ``steps`` steps of random
+    actions (rlglue.gymnasium's ``--stats-steps``, the same procedure)."""
+    env.action_space.seed(seed)
+    value, _ = env.reset(seed=seed)
+    rows = []
+    for _ in range(steps):
+        rows.append(observation.flatten(value, "observation_stats"))
+        value, _, terminated, truncated, _ = env.step(env.action_space.sample())
+        if terminated or truncated:
+            value, _ = env.reset()
+    table = np.asarray(rows, dtype=np.float64)
+    std = np.maximum(table.std(axis=0), 1e-6)  # a constant element still normalises
+    return [(float(m), float(s)) for m, s in zip(table.mean(axis=0), std)]
+
+
 def _float_boxes_only(space: spaces.Space) -> bool:
     if isinstance(space, spaces.Box):
         return np.issubdtype(space.dtype, np.floating)
@@ -154,13 +170,25 @@ def _float_boxes_only(space: spaces.Space) -> bool:
 
 
 def description_from(observation_space: spaces.Space, action_space: spaces.Space,
-                     reward_range: tuple[float, float] | None = None,
-                     discount: float = 1.0) -> tuple[dict, FlatSpace, FlatSpace]:
+                     reward_range: tuple[float, float] | None = None, discount: float = 1.0,
+                     observation_stats: Sequence[tuple[float, float]] | None = None) -> tuple[dict, FlatSpace, FlatSpace]:
     """The rlbridge description of a pair of Gymnasium spaces (the problem type picks the agent's
     registration: "int-int", "double-int" or "double-double"), and the two FlatSpaces. ValueError
-    names a space without a description, or a pair that is no rlbridge problem type."""
+    names a space without a description, or a pair that is no rlbridge problem type.
+
+    ``observation_stats``: (average, standard deviation) per observation element, which agents that
+    normalise their inputs (the neural actor-critic) need where a Box bound is infinite."""
     observation = FlatSpace(observation_space, "observation")
     action = FlatSpace(action_space, "action")
+    stats = []
+    if observation_stats is not None:
+        stats = [(float(mean), float(std)) for mean, std in observation_stats]
+        if len(stats) != len(observation.bounds):
+            raise ValueError(f"observation_stats has {len(stats)} (average, standard deviation) pairs; the observation "
+                             f"space {observation_space} has {len(observation.bounds)} elements")
+        if not all(np.isfinite(mean) and np.isfinite(std) and std > 0 for mean, std in stats):
+            raise ValueError(f"observation_stats {stats}: each average must be finite and each standard deviation "
+                             f"finite and positive")
     if observation.element == "int" and action.element == "double":
         raise ValueError(f"int observations ({observation_space}) with double actions ({action_space}) are no rlbridge "
                          f"problem type (int-int, double-int, double-double); give the observations a float Box")
@@ -171,5 +199,6 @@ def description_from(observation_space: spaces.Space, action_space: spaces.Space
         "action": action.bounds,
         "reward": (_bound(low), _bound(high)),
         "discount": float(discount),
+        "observation_stats": stats,
     }
     return description, observation, action

@@ -10,6 +10,8 @@ from rlbridge.spaces import FlatSpace, description_from
 from rlglue.gymnasium.spaces import codec_for
 
 INF = np.inf
+# CartPole-v1's velocities have no bounds; the neural agents normalise by these instead.
+CART_POLE_STATS = [(0.0, 0.1), (0.0, 0.5), (0.0, 0.1), (0.0, 0.5)]
 
 # space, element type, bounds (None: unknown)
 TABLE = [
@@ -86,7 +88,8 @@ def play(agent, env, episodes, seed):
 
 def test_agent_in_a_python_loop_on_a_gymnasium_environment():
     env = gymnasium.make("CartPole-v1")
-    agent = rlbridge.Agent("actor-critic", env.observation_space, env.action_space, seed=3, discount=0.99)
+    agent = rlbridge.Agent("actor-critic", env.observation_space, env.action_space, seed=3, discount=0.99,
+                           observation_stats=CART_POLE_STATS)
     returns = play(agent, env, 5, seed=3)
     assert len(returns) == 5 and all(r >= 1 for r in returns)
     action = agent.get_action_when_not_learning(env.reset(seed=1)[0])
@@ -105,7 +108,8 @@ def test_same_seed_same_episodes():
 @pytest.fixture
 def cart_pole_agent():
     env = gymnasium.make("CartPole-v1")
-    return rlbridge.Agent("actor-critic", env.observation_space, env.action_space, seed=0)
+    return rlbridge.Agent("actor-critic", env.observation_space, env.action_space, seed=0,
+                          observation_stats=CART_POLE_STATS)
 
 
 @pytest.mark.parametrize("observation,error,match", [
@@ -145,13 +149,23 @@ def test_int_observation_outside_its_space_raises():
         agent.get_action_when_learning(16)
 
 
+def test_an_unbounded_box_without_stats_raises_naming_the_dimension():
+    env = gymnasium.make("CartPole-v1")
+    with pytest.raises(ValueError, match="dimension 1"):
+        rlbridge.Agent("actor-critic", env.observation_space, env.action_space)
+    with pytest.raises(ValueError, match="2 .average, standard deviation. pairs"):
+        rlbridge.Agent("actor-critic", env.observation_space, env.action_space, observation_stats=[(0, 1)] * 2)
+
+
 def test_unknown_agent_or_parameter_raises_with_the_cli_message():
     env = gymnasium.make("CartPole-v1")
     with pytest.raises(ValueError, match="no agent 'actor-critc'; did you mean 'actor-critic'"):
         rlbridge.Agent("actor-critc", env.observation_space, env.action_space)
     with pytest.raises(ValueError, match="a_step_sise"):
-        rlbridge.Agent("actor-critic", env.observation_space, env.action_space, a_step_sise=0.1)
+        rlbridge.Agent("actor-critic", env.observation_space, env.action_space, a_step_sise=0.1,
+                       observation_stats=CART_POLE_STATS)
     with pytest.raises(ValueError, match="agent.discount"):
-        rlbridge.Agent("actor-critic", env.observation_space, env.action_space, discount=2.0)
+        rlbridge.Agent("actor-critic", env.observation_space, env.action_space, discount=2.0, env_discount=0.9,
+                       observation_stats=CART_POLE_STATS)
     with pytest.raises(ValueError, match="int-int"):
         rlbridge.Agent("q-learning", env.observation_space, env.action_space)

@@ -20,12 +20,13 @@ def read(path):
 def test_run_writes_what_rlbridge_run_writes_for_the_same_seed(tmp_path):
     # The native CartPole-v1 wrapped as a Gymnasium env: its reset(seed=s) seeds as the experiment
     # of seed s does, plus gymnasium_seed=s, which the CLI run sets by hand. Same agent stream both
-    # ways, so the same seed must give the same file, byte for byte.
+    # ways, so the same seed must give the same file, byte for byte. (The random agent: the native
+    # CartPole-v1 describes no velocity bounds or deviations, which the neural agents need.)
     cli = tmp_path / "cli"
-    subprocess.run([os.environ["RLBRIDGE_CLI"], "run", "--env", "CartPole-v1", "--agent", "actor-critic",
+    subprocess.run([os.environ["RLBRIDGE_CLI"], "run", "--env", "CartPole-v1", "--agent", "random",
                     "--episodes", "8", "--max-steps", "500", "--seed", "5", "--env.gymnasium_seed", "5",
                     "--report", SPEC, "--out", str(cli)], check=True, capture_output=True)
-    result = rlbridge.run(env=gymnasium.make("rlbridge/CartPole-v1"), agent="actor-critic", episodes=8, seed=5,
+    result = rlbridge.run(env=gymnasium.make("rlbridge/CartPole-v1"), agent="random", episodes=8, seed=5,
                           report=SPEC, out=tmp_path / "py")
     assert result.files == [tmp_path / "py" / "episodes.csv"]
     assert read(result.files[0]) == read(cli / "episodes.csv")
@@ -94,9 +95,11 @@ def test_keyboard_interrupt_stops_cleanly_keeping_complete_rows(tmp_path):
     ({"report": "file=x.csv,columns=nonsense"}, ValueError, "nonsense"),
     ({"env": 42}, TypeError, "env must be"),
     ({"env": "FrozenLake-v1", "agent": "actor-critic", "a_step_size": 5.0}, ValueError, "a_step_size"),
-    ({"env": lambda: gymnasium.make("Blackjack-v1")}, ValueError, "Tuple"),
+    ({"env": lambda: gymnasium.make("Blackjack-v1"), "observation_stats": None}, ValueError, "Tuple"),
+    ({"observation_stats": None}, ValueError, "dimension 1"),
 ])
 def test_bad_input_raises_before_running(tmp_path, kwargs, error, match):
-    arguments = {"env": "CartPole-v1", "agent": "actor-critic", "episodes": 2, "out": tmp_path, **kwargs}
+    arguments = {"env": "CartPole-v1", "agent": "actor-critic", "episodes": 2, "out": tmp_path,
+                 "observation_stats": 200, **kwargs}
     with pytest.raises(error, match=match):
         rlbridge.run(**arguments)
