@@ -13,8 +13,11 @@ EPISODES = 300
 LAST = 50  # the episodes whose mean return is a seed's figure
 # Two-sided 95 % Student-t quantiles t(0.975, df) (core/runs/student_t.cc computes the same).
 T_975 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365}
-# Found by a small sweep of rlbridge.run on CartPole-v1 (see the h-agent report).
-PARAMETERS = {"discount": 0.99, "a_step_size": 0.01, "v_step_size": 0.01, "r_scalator": 0.1}
+# The main job's parameters (actor-critic over the wire); step sizes of 0.03 and more collapse to
+# ~9 steps an episode within 300 episodes (a sweep of 3 seeds, h-agent's report). The velocities
+# have no bounds: their deviations are estimated from 1000 random steps, as --stats-steps does.
+PARAMETERS = {"discount": 0.99, "a_step_size": 0.01, "v_step_size": 0.01, "r_scalator": 0.1,
+              "observation_stats": 1000}
 
 
 def interval(values):
@@ -32,7 +35,7 @@ def last_means(agent, **parameters):
 def test_neural_actor_critic_beats_random_on_gymnasium_cart_pole(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     learned = last_means("actor-critic", **PARAMETERS)
-    random = last_means("random")
+    random = last_means("random", observation_stats=None)
     learned_low, _ = interval(learned)
     _, random_high = interval(random)
     print(f"actor-critic last-{LAST} means {np.round(learned, 1)}, random {np.round(random, 1)}")
