@@ -205,9 +205,10 @@ nb::dict RunWithPythonEnvironment(const std::string& agent, const std::string& e
   result["stopped"] = outcome.stopped;
   if (errors.first) {
     nb::python_error error = std::move(*errors.first);
-    std::string note = errors.interrupted
-                           ? "rlbridge.run: stopped between steps; the reports hold the rows complete so far"
-                           : "rlbridge.run: " + outcome.FirstError();
+    const std::string where = outcome.FirstError();
+    std::string note = errors.interrupted ? "rlbridge.run: stopped" + (where.empty() ? "" : " in " + where) +
+                                                "; the reports hold the rows complete so far"
+                                          : "rlbridge.run: " + where;
     if (nb::hasattr(error.value(), "add_note")) error.value().attr("add_note")(note);
     throw error;
   }

@@ -28,11 +28,14 @@ namespace nb = nanobind;
 // Written with the GIL held, so the run thread and the caller never race on it.
 struct PythonErrors {
   std::unique_ptr<nb::python_error> first;
-  bool interrupted = false;  // KeyboardInterrupt (or another signal handler's exception) between steps
+  bool interrupted = false;  // KeyboardInterrupt, or another signal handler's exception between steps
 
   // Keeps the current Python error (the first only) and returns a message for the experiment's log.
   std::string Keep(nb::python_error& error) {
-    std::string message = error.what();
+    // "ZeroDivisionError: env broke": the traceback stays with the exception rlbridge.run raises.
+    std::string message = nb::cast<std::string>(nb::str(error.type().attr("__name__")));
+    if (const std::string text = nb::cast<std::string>(nb::str(error.value())); !text.empty()) message += ": " + text;
+    if (error.matches(PyExc_KeyboardInterrupt)) interrupted = true;  // Ctrl-C while Python ran
     if (!first) first = std::make_unique<nb::python_error>(std::move(error));
     return message;
   }

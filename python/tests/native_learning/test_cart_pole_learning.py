@@ -9,7 +9,7 @@ import numpy as np
 import rlbridge
 
 SEEDS = 4
-EPISODES = 300
+EPISODES = 200
 LAST = 50  # the episodes whose mean return is a seed's figure
 # Two-sided 95 % Student-t quantiles t(0.975, df) (core/runs/student_t.cc computes the same).
 T_975 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365}

@@ -103,3 +103,25 @@ def test_bad_input_raises_before_running(tmp_path, kwargs, error, match):
                  "observation_stats": 200, **kwargs}
     with pytest.raises(error, match=match):
         rlbridge.run(**arguments)
+
+
+def test_ctrl_c_stops_between_steps_and_raises_keyboard_interrupt(tmp_path):
+    # A real SIGINT to a real interpreter: Python's handler runs in the loop (PyErr_CheckSignals
+    # after each Python step), the reports close with complete rows, KeyboardInterrupt comes out.
+    import signal
+    import sys
+    import time
+
+    script = ("import rlbridge\n"
+              f"rlbridge.run(env='CartPole-v1', agent='random', episodes=10**7, seed=0, out={str(tmp_path)!r})\n")
+    process = subprocess.Popen([sys.executable, "-c", script], stderr=subprocess.PIPE, text=True)
+    report = tmp_path / "episodes.csv"
+    deadline = time.monotonic() + 30
+    while time.monotonic() < deadline and (not report.exists() or len(read(report)) < 3):
+        time.sleep(0.05)  # polling for readiness (rows written), not a fixed wait
+    process.send_signal(signal.SIGINT)
+    _, stderr = process.communicate(timeout=30)
+    assert process.returncode != 0 and "KeyboardInterrupt" in stderr
+    assert "rlbridge.run: stopped" in stderr
+    rows = read(report)
+    assert len(rows) >= 3 and all(len(row.split(",")) == 3 for row in rows)
