@@ -2,7 +2,8 @@
 loop, writing the same report files as ``rlbridge run`` (core/runs, core/reporting).
 
 >>> result = rlbridge.run(env="CartPole-v1", agent="actor-critic", episodes=200, seed=0, out="out",
-...                       report="file=episodes.csv,every=episode,columns=episode;episode_length;episode_return")
+...                       report="file=episodes.csv,every=episode,columns=episode;episode_length;episode_return",
+...                       observation_stats=1000, discount=0.99, a_step_size=0.01, v_step_size=0.01, r_scalator=0.1)
 >>> result.runs[0].returns[-10:], result.files
 """
 

@@ -169,3 +169,16 @@ def test_unknown_agent_or_parameter_raises_with_the_cli_message():
                        observation_stats=CART_POLE_STATS)
     with pytest.raises(ValueError, match="int-int"):
         rlbridge.Agent("q-learning", env.observation_space, env.action_space)
+
+
+def test_dict_observations_are_flattened_and_box_actions_come_back_in_shape():
+    observation_space = spaces.Dict({"position": spaces.Box(-1.0, 1.0, (2,)), "speed": spaces.Box(-2.0, 2.0, (1,))})
+    action_space = spaces.Box(-1.0, 1.0, (1, 2), np.float32)
+    agent = rlbridge.Agent("actor-critic", observation_space, action_space, seed=0)
+    observation = {"position": np.array([0.5, -0.5]), "speed": np.array([1.0])}
+    agent.episode_started(observation)
+    action = agent.get_action_when_learning(observation)
+    assert action.shape == (1, 2) and action.dtype == np.float32
+    agent.learn(observation, np.clip(action, -1, 1), 0.5, observation, True)
+    with pytest.raises(ValueError, match="does not fit"):
+        agent.get_action_when_learning({"position": np.zeros(2)})
