@@ -121,7 +121,12 @@ def run(env: Any, agent: str = "actor-critic", episodes: int | None = None, tota
 
 def _env_maker(env: Any, runs: int) -> Callable[[], gym.Env]:
     if isinstance(env, str):
-        return lambda: gym.make(env)
+        def make_id() -> gym.Env:
+            try:
+                return gym.make(env)
+            except gym.error.Error as error:  # NameNotFound, VersionNotFound, ...: bad input
+                raise ValueError(f"env {env!r}: {error}") from error
+        return make_id
     if isinstance(env, gym.Env):
         return lambda: env
     if callable(env):

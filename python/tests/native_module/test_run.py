@@ -94,6 +94,7 @@ def test_keyboard_interrupt_stops_cleanly_keeping_complete_rows(tmp_path):
     ({"runs": 0}, ValueError, "runs"),
     ({"report": "file=x.csv,columns=nonsense"}, ValueError, "nonsense"),
     ({"env": 42}, TypeError, "env must be"),
+    ({"env": "CartPol-v1"}, ValueError, "CartPol"),
     ({"env": "FrozenLake-v1", "agent": "actor-critic", "a_step_size": 5.0}, ValueError, "a_step_size"),
     ({"env": lambda: gymnasium.make("Blackjack-v1"), "observation_stats": None}, ValueError, "Tuple"),
     ({"observation_stats": None}, ValueError, "dimension 1"),
