@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# The speed race of issue 18 §6: rlbridge's Gymnasium environments against Gymnasium's own and
+# EnvPool's, in one table from one process (tests/bench/python/env_step_speed.py):
+#   tools/bench/python-race.sh [BUILD_DIR] [-- env_step_speed.py flags: --steps N --repeats K --only TEXT]
+# BUILD_DIR (default build) must hold the built module (tools/setup/build.sh BUILD_DIR
+# -DCMAKE_BUILD_TYPE=Release -- _native). EnvPool goes into its own venv, BUILD_DIR/venv-envpool,
+# from tests/bench/python/requirements-envpool.txt (every version pinned), never into the project
+# venv: it brings matplotlib and friends the project does not need. Idempotent: a stamp holding the
+# requirements' hash makes a second run skip pip, so only the first run needs the network.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/../.." && pwd)
+build=build
+if (($#)) && [[ $1 != -- ]]; then build=$1; shift; fi
+[[ ${1:-} == -- ]] && shift
+build_dir=$root/$build
+venv=$build_dir/venv-envpool
+requirements=$root/tests/bench/python/requirements-envpool.txt
+native_dir=$build_dir/python/rlbridge
+if ! compgen -G "$native_dir/_native*.so" >/dev/null; then
+  echo "python-race: no rlbridge._native in $native_dir; build it first:" \
+       "tools/setup/python-venv.sh $build/venv && tools/setup/build.sh $build -DCMAKE_BUILD_TYPE=Release -- _native" >&2
+  exit 1
+fi
+stamp=$venv/.requirements.sha256
+want=$(sha256sum "$requirements" | cut -d' ' -f1)
+if [[ -x $venv/bin/python && -f $stamp && $(cat "$stamp") == "$want" ]]; then
+  echo "python-race: $venv is up to date"
+else
+  python=
+  for candidate in python3 /usr/bin/python3; do
+    if command -v "$candidate" >/dev/null && "$candidate" -c 'import venv, ensurepip' 2>/dev/null; then
+      python=$candidate; break
+    fi
+  done
+  [[ -n $python ]] || { echo "python-race: no python3 with venv and ensurepip (run tools/setup/install-deps.sh)" >&2; exit 1; }
+  echo "python-race: creating $venv with $($python --version) and $(basename "$requirements")"
+  rm -rf "$venv"
+  "$python" -m venv "$venv"
+  if ! "$venv/bin/python" -m pip install --quiet --disable-pip-version-check --no-input -r "$requirements"; then
+    echo "python-race: pip could not install $requirements into $venv (pip's error is above: no" \
+         "network, or no envpool 1.2.5 wheel for $($python --version) on $(uname -m)); the table" \
+         "without EnvPool: build/venv/bin/python tests/bench/python/env_step_speed.py" >&2
+    exit 1
+  fi
+  echo "$want" > "$stamp"
+fi
+# The build's module and this checkout's Python files, as python/CMakeLists.txt gives the tests.
+PYTHONPATH=$root/python${PYTHONPATH:+:$PYTHONPATH} RLBRIDGE_NATIVE_DIR=$native_dir \
+  exec "$venv/bin/python" "$root/tests/bench/python/env_step_speed.py" "$@"
