@@ -11,6 +11,7 @@
 #include <nanobind/stl/unique_ptr.h>
 #include <nanobind/stl/vector.h>
 
+#include <chrono>
 #include <cstring>
 #include <memory>
 
@@ -152,7 +153,43 @@ void BindEnvironments(nb::module_& module) {
              }
              return Render(*self.presenter, width, height);
            },
-           nb::arg("width") = 400, nb::arg("height") = 400);
+           nb::arg("width") = 400, nb::arg("height") = 400)
+      // The C++ step's own time, without Python: what `env.step` from Python is measured against
+      // (tests/bench/python/env_step_speed.py). Steps `steps` times cycling through the rows of
+      // `actions` (checked, as a Python step checks them), starting a new episode after a terminal
+      // state or `max_episode_steps` steps (0: no limit); returns seconds per step. Seed it first.
+      .def("time_steps",
+           [](EnvironmentHandle& self, AnyArray actions, std::int64_t steps, std::int64_t max_episode_steps) {
+             NativeEnvironment& environment = *self.environment;
+             const NativeSpaces& spaces = environment.Spaces();
+             const bool int_actions = spaces.problem_type.action == ElementType::kInt;
+             const std::size_t columns = spaces.action.size();
+             if (columns == 0 || actions.size() == 0 || actions.size() % columns)
+               throw std::invalid_argument("actions has " + std::to_string(actions.size()) +
+                                           " elements; expected rows of " + std::to_string(columns));
+             CheckArray(actions, int_actions, actions.size() / columns, columns, "actions");
+             if (steps < 1) throw std::invalid_argument("steps " + std::to_string(steps) + " is below 1");
+             const std::size_t rows = actions.size() / columns, row_bytes = columns * 8;  // int64 or double
+             const auto* data = static_cast<const char*>(actions.data());
+             std::vector<double> observation(spaces.observation.size());  // int64 and double are both 8 bytes
+             nb::gil_scoped_release release;
+             environment.Reset(observation.data());
+             std::int64_t episode_steps = 0;
+             const auto start = std::chrono::steady_clock::now();
+             for (std::int64_t step = 0; step < steps; ++step) {
+               const void* action = data + static_cast<std::size_t>(step) % rows * row_bytes;
+               environment.CheckAction(action);
+               bool terminal = false;
+               environment.Step(action, observation.data(), terminal);
+               if (terminal || (max_episode_steps > 0 && ++episode_steps >= max_episode_steps)) {
+                 environment.Reset(observation.data());
+                 episode_steps = 0;
+               }
+             }
+             return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() /
+                    static_cast<double>(steps);
+           },
+           nb::arg("actions"), nb::arg("steps"), nb::arg("max_episode_steps") = 0);
 
   nb::class_<NativeVectorEnvironment>(module, "VectorEnvironment",
                                       "N environments of one name stepped in C++ into preallocated arrays.")
@@ -175,11 +212,34 @@ void BindEnvironments(nb::module_& module) {
                         self.Spaces().action.size(), "actions");
              const void* data = actions.data();
              nb::gil_scoped_release release;  // the actions array is kept alive by the caller's reference
-             self.Step(data);
+             return self.Step(data);
            },
            nb::arg("actions"))
       .def("reported",
            [](NativeVectorEnvironment& self, int i) { return self.At(i).Reported(); }, nb::arg("index"))
+      .def_prop_ro("reported_names", &NativeVectorEnvironment::ReportedNames)
+      // A presenter per call: it draws the environment's current state and holds nothing worth
+      // keeping, and render() of N frames costs far more than making N presenters.
+      .def("render",
+           [](NativeVectorEnvironment& self, int i, int width, int height) {
+             NativeEnvironment& environment = self.At(i);
+             std::unique_ptr<Presenter> presenter = MakePresenter(environment.Name(), environment.Environment());
+             if (!presenter) throw std::invalid_argument(environment.Name() + " has no presenter to render with");
+             return Render(*presenter, width, height);
+           },
+           nb::arg("index"), nb::arg("width") = 400, nb::arg("height") = 400)
+      .def_prop_ro("reported_values",
+                   [](NativeVectorEnvironment& self) {
+                     return nb::ndarray<nb::numpy, double, nb::ndim<2>>(
+                         self.ReportedValues(), {self.ReportedNames().size(), static_cast<std::size_t>(self.NumEnvs())},
+                         nb::find(&self));
+                   })
+      .def_prop_ro("reported_present",
+                   [](NativeVectorEnvironment& self) {
+                     return nb::ndarray<nb::numpy, bool, nb::ndim<2>>(
+                         self.ReportedPresent(), {self.ReportedNames().size(), static_cast<std::size_t>(self.NumEnvs())},
+                         nb::find(&self));
+                   })
       // The output buffers, as views that keep this object alive (no copy, valid until the next call).
       .def_prop_ro("observations",
                    [](NativeVectorEnvironment& self) -> nb::object {

@@ -26,6 +26,10 @@ NativeVectorEnvironment::NativeVectorEnvironment(const std::string& name,
   truncated_ = std::make_unique<bool[]>(n);
   episode_steps_.assign(n, 0);
   needs_reset_.assign(n, 1);
+  for (const ReportedValue& value : environments_.front()->Environment().Reported().All())
+    reported_names_.push_back(value.name);
+  reported_values_.assign(reported_names_.size() * n, 0);
+  reported_present_ = std::make_unique<bool[]>(reported_names_.size() * n);
   threads = std::min<int>(threads, num_envs);
   if (threads > 1)
     pool_ = std::make_unique<StepPool>(threads, [this, threads](int slice) {
@@ -59,10 +63,26 @@ void NativeVectorEnvironment::Reset(const std::vector<std::optional<std::uint64_
     terminated_[i] = truncated_[i] = false;
     episode_steps_[i] = 0;
     needs_reset_[i] = 0;
+    ReadReported(i);
   }
 }
 
-void NativeVectorEnvironment::Step(const void* actions) {
+void NativeVectorEnvironment::ReadReported(std::size_t i) {
+  const std::size_t n = environments_.size();
+  const auto& values = environments_[i]->Environment().Reported().All();
+  for (std::size_t j = 0; j < reported_names_.size(); ++j) {
+    const std::optional<double> value = values[j].read();
+    reported_values_[j * n + i] = value.value_or(0);
+    reported_present_[j * n + i] = value.has_value();
+  }
+}
+
+bool NativeVectorEnvironment::AllReported() const {
+  const std::size_t cells = reported_names_.size() * environments_.size();
+  return std::all_of(reported_present_.get(), reported_present_.get() + cells, [](bool present) { return present; });
+}
+
+bool NativeVectorEnvironment::Step(const void* actions) {
   actions_ = actions;
   for (std::size_t i = 0; i < environments_.size(); ++i)
     if (!needs_reset_[i]) environments_[i]->CheckAction(ActionRow(i));
@@ -70,6 +90,7 @@ void NativeVectorEnvironment::Step(const void* actions) {
     pool_->Run();
   else
     StepRange(0, environments_.size());
+  return AllReported();
 }
 
 void NativeVectorEnvironment::StepRange(std::size_t begin, std::size_t end) {
@@ -81,6 +102,7 @@ void NativeVectorEnvironment::StepRange(std::size_t begin, std::size_t end) {
       terminated_[i] = truncated_[i] = false;
       episode_steps_[i] = 0;
       needs_reset_[i] = 0;
+      ReadReported(i);
       continue;
     }
     bool terminal = false;
@@ -89,6 +111,7 @@ void NativeVectorEnvironment::StepRange(std::size_t begin, std::size_t end) {
     terminated_[i] = terminal;
     truncated_[i] = max_episode_steps_ > 0 && episode_steps_[i] >= max_episode_steps_;
     needs_reset_[i] = terminated_[i] || truncated_[i];
+    ReadReported(i);
   }
 }
 

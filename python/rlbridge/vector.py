@@ -5,12 +5,19 @@ The N C++ environments step in C++ with the GIL released, writing into arrays al
 Autoreset is Gymnasium 1.x's default NEXT_STEP mode (``metadata["autoreset_mode"]``): the step
 after a sub-environment terminated or was truncated resets it, ignoring its action, and returns its
 first observation with reward 0 and both flags False. ``reset(seed=s)`` seeds sub-environment i with
-s + i, as SyncVectorEnv does, so both give the same trajectories step for step."""
+s + i, as SyncVectorEnv does, so both give the same trajectories step for step.
+
+``infos`` are what SyncVectorEnv makes of the single environments' infos (their reported values):
+``infos[name]`` a float64 array of every sub-environment's value, ``infos["_" + name]`` the bool mask
+of those that have one (0 where not); a value no sub-environment has is left out, so an environment
+that reports nothing gives ``{}``. ``render()`` (``render_mode="rgb_array"``) returns the tuple of
+the sub-environments' frames, as SyncVectorEnv does."""
 
 from __future__ import annotations
 
 from typing import Any, Sequence
 
+import gymnasium as gym
 import numpy as np
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
@@ -31,18 +38,20 @@ class RlbridgeVectorEnv(VectorEnv):
 
     def __init__(self, name: str, num_envs: int = 1, max_episode_steps: int | None = None,
                  render_mode: str | None = None, copy: bool = False, num_threads: int = 1,
-                 **parameters: Any) -> None:
-        if render_mode is not None:
-            raise ValueError(f"{name}: the native vector environment does not render; use "
-                             f"vectorization_mode='sync' for render_mode={render_mode!r}")
+                 render_width: int = 400, render_height: int = 400, **parameters: Any) -> None:
         if not isinstance(num_envs, (int, np.integer)) or isinstance(num_envs, bool):
             raise TypeError(f"num_envs must be an int, got {num_envs!r}")
         self.name = name
         self._native = _native.VectorEnvironment(name, parameters_to_text(parameters), int(num_envs),
                                                  int(max_episode_steps or 0), int(num_threads))
         self.num_envs = int(num_envs)
-        self.metadata = {"autoreset_mode": AutoresetMode.NEXT_STEP, "render_modes": []}
-        self.render_mode = None
+        render_modes = ["rgb_array"] if _native.Environment(name).has_presenter else []
+        if render_mode is not None and render_mode not in render_modes:
+            raise ValueError(f"{name}: render_mode {render_mode!r} is not one of {render_modes}"
+                             + ("" if render_modes else " (it has no presenter)"))
+        self.metadata = {"autoreset_mode": AutoresetMode.NEXT_STEP, "render_modes": render_modes, "render_fps": 30}
+        self.render_mode = render_mode
+        self._render_size = (int(render_width), int(render_height))
         description = self._native.spaces
         self.single_observation_space = space_from(description["observation_type"], description["observation"],
                                                    f"{name}'s observation")
@@ -57,6 +66,13 @@ class RlbridgeVectorEnv(VectorEnv):
         self._rewards = self._native.rewards
         self._terminated = self._native.terminated
         self._truncated = self._native.truncated
+        # Row j of the native buffers is reported value j of every sub-environment: the info arrays
+        # as views, so a step whose values are all there hands out the same dict's entries again.
+        values, present = self._native.reported_values, self._native.reported_present
+        self._reported = [(name, values[j], "_" + name, present[j])
+                          for j, name in enumerate(self._native.reported_names)]
+        self._full_infos = {key: array for name, value, mask_key, mask in self._reported
+                            for key, array in ((name, value), (mask_key, mask))}
         self._started = False
 
     def reset(self, *, seed: int | Sequence[int | None] | None = None, options: dict[str, Any] | None = None):
@@ -73,15 +89,32 @@ class RlbridgeVectorEnv(VectorEnv):
         seeds = [None if s is None else int(s) % 2**64 for s in seeds]
         self._native.reset(seeds, int(self.np_random.integers(2**62)))
         self._started = True
-        return self._out(self._observations), {}
+        return self._out(self._observations), self._infos(all(mask.all() for *_, mask in self._reported))
 
     def step(self, actions: Any):
         if not self._started:
             raise RuntimeError(f"{self.name}: step() before reset(); call reset() first")
         flat = flat_actions(self.single_action_space, actions, self.num_envs, self.name)
-        self._native.step(flat)
+        all_reported = self._native.step(flat)
         return (self._out(self._observations), self._out(self._rewards), self._out(self._terminated),
-                self._out(self._truncated), {})
+                self._out(self._truncated), self._infos(all_reported))
+
+    def render(self) -> tuple[np.ndarray, ...] | None:
+        """Every sub-environment's frame (H x W x 3 uint8, render_width x render_height), as a tuple."""
+        if self.render_mode is None:
+            gym.logger.warn(f"{self.name}: render() without a render_mode; make it with render_mode='rgb_array'")
+            return None
+        return tuple(self._native.render(i, *self._render_size) for i in range(self.num_envs))
+
+    def _infos(self, all_reported: bool) -> dict[str, np.ndarray]:
+        # A fresh dict each call (a caller may add to it), over the same arrays unless copy=True.
+        if all_reported and not self._copy:
+            return dict(self._full_infos)
+        infos = {}
+        for name, value, mask_key, mask in self._reported:
+            if all_reported or mask.any():
+                infos[name], infos[mask_key] = (value.copy(), mask.copy()) if self._copy else (value, mask)
+        return infos
 
     def _out(self, array: np.ndarray) -> np.ndarray:
         return array.copy() if self._copy else array
