@@ -26,6 +26,7 @@ import os
 import statistics
 import subprocess
 import time
+import warnings
 from pathlib import Path
 
 import gymnasium
@@ -47,6 +48,17 @@ RACES = [("CartPole-v1", "CartPole-v1"), ("MountainCar-v0", "MountainCar-v0"), (
 RLBRIDGE_ONLY = [("cart-pole-swing-up", 500), ("grid", 500)]
 VECTOR_SIZES = (1, 8, 64, 256)
 ACTION_ROWS = 4096  # pre-generated actions, cycled
+
+
+# EnvPool builds its float32 Box spaces from float64 bounds whenever they are read, and Gymnasium
+# warns each time: EnvPool's, not this table's business.
+warnings.filterwarnings("ignore", message=".*precision lowered by casting to float32")
+
+
+def make_envpool(env_id, num_envs):
+    """EnvPool's env in sync mode (batch_size = num_envs, its default num_threads), seeded at creation
+    as EnvPool wants (its reset ignores a seed)."""
+    return envpool.make(env_id, env_type="gymnasium", num_envs=num_envs, batch_size=num_envs, seed=0)
 
 
 def random_actions(space, rows, seed):
@@ -89,9 +101,9 @@ def native_stepper(name, actions, max_episode_steps):
     return lambda k: environment.time_steps(flat, k, max_episode_steps)
 
 
-def vector_stepper(envs, actions):
+def vector_stepper(envs, actions, seed):
     """Steps a vector env (Gymnasium's or EnvPool's) with rows of `actions` (rounds x N)."""
-    envs.reset(seed=0)
+    envs.reset(seed=seed)
     rows = list(actions)
 
     def run(k):
@@ -147,7 +159,7 @@ def single_table(steps, repeats, only):
                            lambda: single_stepper(gymnasium.make(rlbridge_id, max_episode_steps=limit), actions)))
         if gym_id:
             contenders.append((f"{gym_id} envpool", lambda: None if envpool is None else envpool_single_stepper(
-                envpool.make(gym_id, env_type="gymnasium", num_envs=1, seed=0), actions)))
+                make_envpool(gym_id, 1), actions)))
         measured = {}
         for label, factory in contenders:
             if only and only not in label:
@@ -177,8 +189,7 @@ def vector_contenders(gym_id, native_name, n):
          lambda: gymnasium.make_vec(rlbridge_id, num_envs=n, vectorization_mode="vector_entry_point",
                                     num_threads=threads)),
         (f"{gym_id} envpool sync N={n}",
-         lambda: None if envpool is None else envpool.make(gym_id, env_type="gymnasium", num_envs=n, batch_size=n,
-                                                           seed=0)),
+         lambda: None if envpool is None else make_envpool(gym_id, n)),
         (f"{gym_id} gymnasium SyncVectorEnv N={n}",
          lambda: gymnasium.make_vec(gym_id, num_envs=n, vectorization_mode="sync")),
     ]
@@ -200,7 +211,7 @@ def vector_table(steps, repeats, only):
                 if envs is None:
                     rates.append((label, None))
                     continue
-                rates.append((label, rounds * n / median_seconds(vector_stepper(envs, actions), rounds, repeats)))
+                rates.append((label, rounds * n / median_seconds(vector_stepper(envs, actions, None if " envpool " in label else 0), rounds, repeats)))
                 envs.close()
             envpool_rate = next((rate for label, rate in rates if " envpool " in label), None)
             for label, rate in rates:
