@@ -16,7 +16,9 @@ with its default one thread and with num_threads = nproc, EnvPool in sync mode (
 = N, its default threads) and Gymnasium's SyncVectorEnv; `× envpool` compares the first with EnvPool.
 
 Equal work on every side: the same pre-generated random actions, episodes restarted as each library
-does it (a single env reset by the loop on terminated or truncated, the vector envs' own autoreset),
+does it (a single env reset by the loop on terminated or truncated, the vector envs' own autoreset;
+EnvPool's single env autoresets too, so its restarts are step calls of their own, as in every vector
+row: one in ~20 for random CartPole, which favours EnvPool's single-env figure a little),
 Gymnasium's step limits everywhere, a warm-up before timing, the median of --repeats repetitions.
 The header prints the versions, nproc and the load average at start: figures from a loaded machine
 say so. Rows are added as (label, factory) entries in RACES / extra rows in RLBRIDGE_ONLY."""
