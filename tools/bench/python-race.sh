@@ -12,7 +12,7 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 build=build
 if (($#)) && [[ $1 != -- ]]; then build=$1; shift; fi
 [[ ${1:-} == -- ]] && shift
-build_dir=$root/$build
+[[ $build == /* ]] && build_dir=$build || build_dir=$root/$build
 venv=$build_dir/venv-envpool
 requirements=$root/tests/bench/python/requirements-envpool.txt
 native_dir=$build_dir/python/rlbridge
