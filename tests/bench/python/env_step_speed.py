@@ -21,7 +21,7 @@ EnvPool's single env autoresets too, so its restarts are step calls of their own
 row: one in ~20 for random CartPole, which favours EnvPool's single-env figure a little),
 Gymnasium's step limits everywhere, a warm-up before timing, the median of --repeats repetitions.
 The header prints the versions, nproc and the load average at start: figures from a loaded machine
-say so. Rows are added as (label, factory) entries in RACES / extra rows in RLBRIDGE_ONLY."""
+say so. More races: (Gymnasium id, rlbridge name) pairs in RACES; rlbridge-only rows in RLBRIDGE_ONLY."""
 
 import argparse
 import os
