@@ -213,7 +213,8 @@ def vector_table(steps, repeats, only):
                 if envs is None:
                     rates.append((label, None))
                     continue
-                rates.append((label, rounds * n / median_seconds(vector_stepper(envs, actions, None if " envpool " in label else 0), rounds, repeats)))
+                run = vector_stepper(envs, actions, seed=None if " envpool " in label else 0)
+                rates.append((label, rounds * n / median_seconds(run, rounds, repeats)))
                 envs.close()
             envpool_rate = next((rate for label, rate in rates if " envpool " in label), None)
             for label, rate in rates:
