@@ -218,6 +218,7 @@ void BindEnvironments(nb::module_& module) {
       .def("reported",
            [](NativeVectorEnvironment& self, int i) { return self.At(i).Reported(); }, nb::arg("index"))
       .def_prop_ro("reported_names", &NativeVectorEnvironment::ReportedNames)
+      .def_prop_ro("has_presenter", [](NativeVectorEnvironment& self) { return HasPresenter(self.At(0).Name()); })
       // A presenter per call: it draws the environment's current state and holds nothing worth
       // keeping, and render() of N frames costs far more than making N presenters.
       .def("render",

@@ -45,7 +45,7 @@ class RlbridgeVectorEnv(VectorEnv):
         self._native = _native.VectorEnvironment(name, parameters_to_text(parameters), int(num_envs),
                                                  int(max_episode_steps or 0), int(num_threads))
         self.num_envs = int(num_envs)
-        render_modes = ["rgb_array"] if _native.Environment(name).has_presenter else []
+        render_modes = ["rgb_array"] if self._native.has_presenter else []
         if render_mode is not None and render_mode not in render_modes:
             raise ValueError(f"{name}: render_mode {render_mode!r} is not one of {render_modes}"
                              + ("" if render_modes else " (it has no presenter)"))
@@ -69,10 +69,10 @@ class RlbridgeVectorEnv(VectorEnv):
         # Row j of the native buffers is reported value j of every sub-environment: the info arrays
         # as views, so a step whose values are all there hands out the same dict's entries again.
         values, present = self._native.reported_values, self._native.reported_present
-        self._reported = [(name, values[j], "_" + name, present[j])
-                          for j, name in enumerate(self._native.reported_names)]
-        self._full_infos = {key: array for name, value, mask_key, mask in self._reported
-                            for key, array in ((name, value), (mask_key, mask))}
+        self._reported = [(value_name, values[j], "_" + value_name, present[j])
+                          for j, value_name in enumerate(self._native.reported_names)]
+        self._full_infos = {key: array for value_name, value, mask_key, mask in self._reported
+                            for key, array in ((value_name, value), (mask_key, mask))}
         self._started = False
 
     def reset(self, *, seed: int | Sequence[int | None] | None = None, options: dict[str, Any] | None = None):
@@ -111,9 +111,9 @@ class RlbridgeVectorEnv(VectorEnv):
         if all_reported and not self._copy:
             return dict(self._full_infos)
         infos = {}
-        for name, value, mask_key, mask in self._reported:
+        for value_name, value, mask_key, mask in self._reported:
             if all_reported or mask.any():
-                infos[name], infos[mask_key] = (value.copy(), mask.copy()) if self._copy else (value, mask)
+                infos[value_name], infos[mask_key] = (value.copy(), mask.copy()) if self._copy else (value, mask)
         return infos
 
     def _out(self, array: np.ndarray) -> np.ndarray:
