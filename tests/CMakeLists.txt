@@ -8,6 +8,14 @@ include(GoogleTest)
 # Release build (ASan brings its own allocator), and they run in the plain build alone.
 add_custom_target(rlbridge_unit_and_net_tests)
 
+# 1 in a sanitizer build (RLBRIDGE_SANITIZE is a list such as address,undefined, which a generator
+# expression would split at the comma).
+if(RLBRIDGE_SANITIZE)
+  set(rlbridge_sanitized 1)
+else()
+  set(rlbridge_sanitized 0)
+endif()
+
 # A test binary linked with GoogleTest's main, registered with CTest one test case at a time.
 function(rlbridge_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
@@ -17,7 +25,7 @@ function(rlbridge_add_test name)
   endif()
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
   target_compile_definitions(${name} PRIVATE RLBRIDGE_SHARED_DIR="${RLBRIDGE_SHARED_DIR}"
-                                             RLBRIDGE_SANITIZED=$<BOOL:${RLBRIDGE_SANITIZE}>)  # support/sanitizer_scale.h
+                                             RLBRIDGE_SANITIZED=${rlbridge_sanitized})  # support/sanitizer_scale.h
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
 endfunction()
 
