@@ -143,6 +143,23 @@ void BindEnvironments(nb::module_& module) {
              return nb::make_tuple(array, reward, terminal);
            },
            nb::arg("action"))
+      // The Discrete fast path of RlbridgeEnv.step: a Python int straight into the one int action
+      // element, without building an array (the bounds are checked here as for step()).
+      .def("step_int",
+           [](EnvironmentHandle& self, std::int64_t action) {
+             const NativeSpaces& spaces = self.environment->Spaces();
+             if (spaces.problem_type.action != ElementType::kInt || spaces.action.size() != 1)
+               throw std::invalid_argument(self.environment->Name() + " does not take a single int action");
+             self.environment->CheckAction(&action);
+             const bool int_state = spaces.problem_type.state == ElementType::kInt;
+             nb::object array = int_state ? NewArray<std::int64_t>(spaces.observation.size())
+                                          : NewArray<double>(spaces.observation.size());
+             auto view = nb::cast<AnyArray>(array);
+             bool terminal = false;
+             const double reward = self.environment->Step(&action, view.data(), terminal);
+             return nb::make_tuple(array, reward, terminal);
+           },
+           nb::arg("action"))
       .def("reported", [](EnvironmentHandle& self) { return self.environment->Reported(); })
       .def("render",
            [](EnvironmentHandle& self, int width, int height) {

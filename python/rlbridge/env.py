@@ -13,6 +13,11 @@ from rlbridge._registry import parameters_to_text
 from rlbridge.spaces import flat_actions, observation_from, space_from
 
 
+# Exactly these types take the Discrete fast path (bool, a subclass of int, and other objects go the
+# checked way, which refuses a bool as it refuses any non-integer dtype).
+_PLAIN_INTS = (int, np.int64, np.int32)
+
+
 class RlbridgeEnv(gym.Env):
     """The rlbridge environment ``name`` with ``parameters`` (the registry's, checked as
     ``rlbridge run --env.NAME VALUE`` checks them; a bad one raises ValueError with the CLI's message).
@@ -48,6 +53,10 @@ class RlbridgeEnv(gym.Env):
         self.discount = description["discount"]
         self._ended = False
         self._started = False
+        # The per-step fast paths (step()): a plain int for a Discrete action, and no info dict to
+        # fill when the environment reports nothing (the names are fixed at construction).
+        self._int_action = isinstance(self.action_space, gym.spaces.Discrete)
+        self._reports = bool(self._native.reported())
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
         super().reset(seed=seed)
@@ -64,10 +73,12 @@ class RlbridgeEnv(gym.Env):
             raise RuntimeError(f"{self.name}: step() before reset(); call reset() first")
         if self._ended:
             raise RuntimeError(f"{self.name}: step() after the episode terminated; call reset() first")
-        flat = flat_actions(self.action_space, action, None, self.name)
-        observation, reward, terminated = self._native.step(flat)
+        if self._int_action and type(action) in _PLAIN_INTS:
+            observation, reward, terminated = self._native.step_int(action)
+        else:
+            observation, reward, terminated = self._native.step(flat_actions(self.action_space, action, None, self.name))
         self._ended = terminated
-        return observation_from(self.observation_space, observation), float(reward), bool(terminated), False, self._info()
+        return observation_from(self.observation_space, observation), reward, terminated, False, self._info()
 
     def render(self):
         if self.render_mode is None:
@@ -76,6 +87,8 @@ class RlbridgeEnv(gym.Env):
         return self._native.render(*self._render_size)
 
     def _info(self) -> dict[str, float]:
+        if not self._reports:
+            return {}
         return {name: value for name, value in self._native.reported() if value is not None}
 
     def parameters(self) -> dict[str, str]:

@@ -40,6 +40,12 @@ def register_environments() -> list[str]:
             entry_point="rlbridge.env:RlbridgeEnv",
             vector_entry_point="rlbridge.vector:RlbridgeVectorEnv",
             max_episode_steps=_default_max_episode_steps(row["name"]),
+            # RlbridgeEnv enforces reset-before-step itself, and its spaces and outputs are made from
+            # the description (tests/native_module), so Gymnasium's OrderEnforcing and
+            # PassiveEnvChecker layers would only add their cost to every step; make(...,
+            # disable_env_checker=False) still adds the checker.
+            order_enforce=False,
+            disable_env_checker=True,
             kwargs={"name": row["name"]},
         )
     return ids
