@@ -51,8 +51,16 @@ def doCallWithNoParams(code):
     network.sendFrame(code)
 
 
+def _replyTo(code):
+    return f"the core's reply to {Network.codeName(code)}"
+
+
+# What each call waits for, formatted once here rather than at every call.
+_REPLY_TO = {code: _replyTo(code) for code in Network.CODE_NAMES}
+
+
 def doStandardRecv(code):
-    got = network.recvFrame(f"the core's reply to {Network.codeName(code)}")
+    got = network.recvFrame(_REPLY_TO.get(code) or (lambda: _replyTo(code)))
     if got != code:
         raise Network.ProtocolError(
             f"Not synched with server. glueState = {got} but should be {code}: "

@@ -24,6 +24,13 @@ from rlglue.types import Action
 SEED_HELLO = "rlbridge/1 hello"
 
 
+def _integer_types_castable_to(dtype):
+    """Python int and the numpy integer scalar types that Discrete.contains accepts for a space
+    of this dtype."""
+    numpy_types = {np.dtype(code).type for code in np.typecodes["AllInteger"]}
+    return frozenset({int} | {t for t in numpy_types if np.can_cast(t, dtype)})
+
+
 class RLGlueEnv(gymnasium.Env):
     """A gymnasium.Env backed by the RL-Glue environment program that connects to (host, port).
 
@@ -56,6 +63,19 @@ class RLGlueEnv(gymnasium.Env):
         self._observations = codec_for(observation_space, "observation")
         self._observations.check_values = False  # one space check per step is the action's
         self._actions = codec_for(action_space, "action")
+        self._wire_action = self._fast_action = None
+        if isinstance(action_space, gymnasium.spaces.Discrete):
+            self._fast_action = self._discrete_action
+            self._low = int(action_space.start)
+            self._high = self._low + int(action_space.n)
+            self._int_types = _integer_types_castable_to(action_space.dtype)
+        elif (isinstance(action_space, gymnasium.spaces.Box) and len(action_space.shape) == 1
+              and action_space.dtype == np.float64):
+            self._fast_action = self._box_action
+            self._shape = action_space.shape
+            self._lows, self._highs = action_space.low.tolist(), action_space.high.tolist()
+        if self._fast_action is not None:
+            self._wire_action = Action()  # refilled at each step, never seen outside
         self.seedable = "seed" in self.peer.env_message(SEED_HELLO).split()[2:]
 
     def reset(self, *, seed=None, options=None):
@@ -74,10 +94,15 @@ class RLGlueEnv(gymnasium.Env):
         if self._episode_over:
             raise RuntimeError("RLGlueEnv.step() called after the episode ended (or before the "
                                "first reset); call reset() first")
-        if not self.action_space.contains(self._as_space_value(action)):
-            raise ValueError(f"action {action!r} is outside the action space {self.action_space} "
-                             f"of {self.peer.network.peer}")
-        result = self.peer.env_step(self._actions.to_rlglue(action, Action))
+        wire_action = None if self._fast_action is None else self._fast_action(action)
+        if wire_action is None:
+            # Whatever the fast path does not vouch for: the space's own check, which names
+            # the action when it refuses it.
+            if not self.action_space.contains(self._as_space_value(action)):
+                raise ValueError(f"action {action!r} is outside the action space "
+                                 f"{self.action_space} of {self.peer.network.peer}")
+            wire_action = self._actions.to_rlglue(action, Action)
+        result = self.peer.env_step(wire_action)
         terminated = result.terminal != 0
         self._episode_over = terminated
         if terminated and not (len(result.o.intArray) or len(result.o.doubleArray)):
@@ -88,6 +113,31 @@ class RLGlueEnv(gymnasium.Env):
             observation = self._observations.from_rlglue(result.o)
         self._last = observation
         return observation, float(result.r), terminated, False, {}
+
+    # The fast paths: each returns the action to send when it is surely in the space, filled in
+    # exactly as the codec's to_rlglue would, else None (the general path then decides).
+
+    def _discrete_action(self, action):
+        # Discrete.contains takes a Python int or a numpy integer scalar castable to the
+        # space's dtype (bool is neither: it goes the general way, as do arrays of shape ()).
+        if type(action) in self._int_types and self._low <= action < self._high:
+            self._wire_action.intArray = [int(action)]
+            return self._wire_action
+        return None
+
+    def _box_action(self, action):
+        # The numbers of the float64 array are both what Box.contains checks (after
+        # _as_space_value) and what BoxCodec.to_rlglue sends. Checked in Python: for a few
+        # numbers each numpy comparison costs more than the loop. A NaN fails `<=`, as there.
+        value = np.asarray(action, dtype=np.float64)
+        if value.shape != self._shape:
+            return None
+        numbers = value.tolist()
+        for low, number, high in zip(self._lows, numbers, self._highs):
+            if not low <= number <= high:
+                return None
+        self._wire_action.doubleArray = numbers
+        return self._wire_action
 
     def _as_space_value(self, action):
         if isinstance(self.action_space, gymnasium.spaces.Box):

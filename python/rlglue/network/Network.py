@@ -55,6 +55,11 @@ kDefaultPort = 4096
 kRetryTimeout = 2  # seconds between connection attempts, as every reference codec
 
 kDefaultBufferSize = 4096
+# The persistent receive buffer (bytes): a frame that fits is read by one recv_into in the usual
+# case; a bigger one is read in chunks into a buffer of its own that grows only as its bytes
+# arrive, so a hostile length field cannot make us allocate what was never sent.
+kRecvBufferSize = 64 << 10
+kRecvChunk = 1 << 20
 kIntSize = 4
 kDoubleSize = 8
 kCharSize = 1
@@ -115,6 +120,11 @@ class Network:
         self.useNumpy = wire.numpy_enabled()
         self.sendBuffer = wire.Writer()
         self.recvBuffer = wire.Reader(b"", use_numpy=self.useNumpy)
+        # Bytes received and not yet taken as a frame: _inbox[_start:_end]. One recv_into here
+        # usually brings a whole reply, and whatever came after it waits for the next frame.
+        self._inbox = bytearray(kRecvBufferSize)
+        self._inboxView = memoryview(self._inbox)
+        self._start = self._end = 0
         self.getAbstractType = (self.getAbstractType_numpy if self.useNumpy
                                 else self.getAbstractType_list)
 
@@ -149,6 +159,7 @@ class Network:
                 time.sleep(retryTimeout)
         sock.settimeout(ioTimeout)
         self.sock = sock
+        self._start = self._end = 0
 
     def sendHandshake(self, connectionCode, session=None):
         """The first frame: connection type, empty payload. rlbridge's core groups connections
@@ -165,15 +176,19 @@ class Network:
             except OSError:
                 pass
             self.sock = None
+        self._start = self._end = 0
 
     # -- frames
 
     def sendFrame(self, code):
         """Sends the send buffer as the payload of one frame (one write, header included)."""
-        payload = bytes(self.sendBuffer.data)
-        self._log("sent", code, payload)
+        payload = self.sendBuffer.data
+        if self.trace:
+            self._log("sent", code, payload)
+        if len(payload) > wire.MAX_FRAME_BYTES:
+            wire.frame(code, payload)  # raises, naming the code and the size
         try:
-            self.sock.sendall(wire.frame(code, payload))
+            self.sock.sendall(wire.HEADER.pack(code, len(payload)) + payload)
         except OSError as err:
             raise ConnectionLost(f"RL-Glue Python {self.role} codec: sending {codeName(code)} "
                                  f"to {self.peer} failed ({err}); the core has gone away, "
@@ -184,11 +199,26 @@ class Network:
         self.sock.sendall(bytes(self.sendBuffer.data))
 
     def recvFrame(self, waitingFor="the next request"):
-        """Reads one whole frame into the receive buffer; returns its code."""
-        code, length = wire.parse_header(self._recvExactly(8, waitingFor), self.peer)
-        payload = self._recvExactly(length, f"the {length}-byte payload of {codeName(code)}")
-        self._log("received", code, payload)
-        self.recvBuffer = wire.Reader(payload, f"{codeName(code)} from {self.peer}",
+        """Reads one whole frame into the receive buffer; returns its code. `waitingFor` names
+        what we wait for in a ConnectionLost: a text, or a function giving it (called only
+        then)."""
+        if self._end - self._start < 8:
+            self._fill(8, waitingFor)
+        start = self._start
+        code, length = wire.HEADER.unpack_from(self._inbox, start)
+        if length > wire.MAX_FRAME_BYTES:
+            wire.parse_header(self._inboxView[start:start + 8], self.peer)  # raises
+        if 8 + length <= kRecvBufferSize:
+            if self._end - start < 8 + length:
+                self._fill(8 + length, waitingFor, code, length)
+                start = self._start
+            payload = bytes(self._inboxView[start + 8:start + 8 + length])
+            self._consume(8 + length)
+        else:
+            payload = self._recvLarge(code, length)
+        if self.trace:
+            self._log("received", code, payload)
+        self.recvBuffer = wire.Reader(payload, lambda: f"{codeName(code)} from {self.peer}",
                                       self.useNumpy)
         return code
 
@@ -198,33 +228,91 @@ class Network:
                                       f"data from {self.peer}", self.useNumpy)
         return size
 
-    def _recvExactly(self, size, what):
-        buf = bytearray()
-        while len(buf) < size:
-            try:
-                chunk = self.sock.recv(min(size - len(buf), 1 << 20))
-            except socket.timeout:
-                raise ConnectionLost(f"RL-Glue Python {self.role} codec: {self.peer} sent "
-                                     f"nothing within the I/O timeout while we waited for "
-                                     f"{what}") from None
-            except OSError as err:
-                raise ConnectionLost(f"RL-Glue Python {self.role} codec: the connection to "
-                                     f"{self.peer} failed while we waited for {what} "
-                                     f"({err})") from None
+    def _consume(self, size):
+        self._start += size
+        if self._start == self._end:
+            self._start = self._end = 0  # the next recv_into may use the whole buffer
+
+    def _fill(self, need, waitingFor, code=None, length=None):
+        """Receives until `need` bytes are buffered (need <= kRecvBufferSize): the frame header
+        (code None) or the whole frame whose header is (code, length)."""
+        if self._start + need > kRecvBufferSize:
+            have = self._end - self._start
+            # Through a copy: the two ranges may overlap.
+            self._inbox[:have] = bytes(self._inboxView[self._start:self._end])
+            self._start, self._end = 0, have
+        while self._end - self._start < need:
+            got = self._recvInto(self._inboxView[self._end:], waitingFor, code, length)
+            if not got:
+                have = self._end - self._start
+                raise self._eof(have - 8 if code is not None else have,
+                                length if code is not None else 8, waitingFor, code, length)
+            self._end += got
+
+    def _recvLarge(self, code, length):
+        """The payload of a frame too big for the receive buffer: what is buffered already,
+        then chunks of at most kRecvChunk bytes, exactly up to its end."""
+        buf = bytearray(self._inboxView[self._start + 8:self._end])
+        self._start = self._end = 0
+        while len(buf) < length:
+            chunk = self._recvChunk(min(length - len(buf), kRecvChunk), None, code, length)
             if not chunk:
-                got = f" after {len(buf)} of {size} bytes" if buf else ""
-                raise ConnectionLost(
-                    f"RL-Glue Python {self.role} codec: {self.peer} closed the connection "
-                    f"(EOF){got} while we waited for {what}; the core has stopped or "
-                    f"dropped this {self.role}: restart the core, then this {self.role}")
+                raise self._eof(len(buf), length, None, code, length)
             buf += chunk
         return bytes(buf)
 
+    def _recvExactly(self, size, what):
+        """Exactly `size` bytes, the buffered ones first (the reference's raw recv)."""
+        buf = bytearray(self._inboxView[self._start:min(self._end, self._start + size)])
+        self._consume(len(buf))
+        while len(buf) < size:
+            chunk = self._recvChunk(min(size - len(buf), kRecvChunk), what)
+            if not chunk:
+                raise self._eof(len(buf), size, what)
+            buf += chunk
+        return bytes(buf)
+
+    def _recvInto(self, view, waitingFor, code=None, length=None):
+        try:
+            return self.sock.recv_into(view)
+        except OSError as err:
+            raise self._recvFailed(err, waitingFor, code, length) from None
+
+    def _recvChunk(self, size, waitingFor, code=None, length=None):
+        try:
+            return self.sock.recv(size)
+        except OSError as err:
+            raise self._recvFailed(err, waitingFor, code, length) from None
+
+    # The messages below are built only when something has gone wrong.
+
+    @staticmethod
+    def _waitedFor(waitingFor, code, length):
+        if code is not None:
+            return f"the {length}-byte payload of {codeName(code)}"
+        return waitingFor() if callable(waitingFor) else waitingFor
+
+    def _recvFailed(self, err, waitingFor, code, length):
+        what = self._waitedFor(waitingFor, code, length)
+        if isinstance(err, socket.timeout):
+            return ConnectionLost(f"RL-Glue Python {self.role} codec: {self.peer} sent "
+                                  f"nothing within the I/O timeout while we waited for "
+                                  f"{what}")
+        return ConnectionLost(f"RL-Glue Python {self.role} codec: the connection to "
+                              f"{self.peer} failed while we waited for {what} ({err})")
+
+    def _eof(self, have, size, waitingFor, code=None, length=None):
+        what = self._waitedFor(waitingFor, code, length)
+        got = f" after {have} of {size} bytes" if have else ""
+        return ConnectionLost(
+            f"RL-Glue Python {self.role} codec: {self.peer} closed the connection "
+            f"(EOF){got} while we waited for {what}; the core has stopped or "
+            f"dropped this {self.role}: restart the core, then this {self.role}")
+
     def _log(self, verb, code, payload):
-        if self.trace:
-            shown = payload[:64].hex() + ("..." if len(payload) > 64 else "")
-            print(f"rlglue {self.role} {verb} {codeName(code)} len={len(payload)} {shown}",
-                  file=sys.stderr, flush=True)
+        shown = payload[:64].hex() + ("..." if len(payload) > 64 else "")
+        print(f"rlglue {self.role} {verb} {codeName(code)} len={len(payload)} {shown}",
+              file=sys.stderr, flush=True)
 
     # -- buffers (reference names)
 

@@ -15,10 +15,18 @@ import time
 
 from rlglue.network import Network
 from rlglue.network.Network import ConnectionLost
-from rlglue.types import Reward_observation_terminal
+from rlglue.types import Observation, Reward_observation_terminal
 
 DEFAULT_ACCEPT_TIMEOUT = 60.0  # s, as the C++ proxies' accept_timeout
 DEFAULT_IO_TIMEOUT = 60.0      # s a program may take to answer one request
+
+
+def _answerTo(code):
+    return f"its answer to {Network.codeName(code)}"
+
+
+# What a request waits for, formatted once here rather than at every request.
+_ANSWER_TO = {code: _answerTo(code) for code in Network.CODE_NAMES}
 
 
 class ProgramPeer:
@@ -84,14 +92,21 @@ class ProgramPeer:
     def request(self, code, fill=None):
         """Sends request `code` (payload written by `fill(network)`), reads the reply, checks it
         carries the same code (PROTOCOL.md §3) and returns the network to read it from."""
-        if self.network is None:
-            raise ConnectionLost(f"no RL-Glue {self.kind} is connected (call accept() first)")
-        network = self.network
+        network = self._network()
         network.clearSendBuffer()
         if fill is not None:
             fill(network)
+        return self._exchange(network, code)
+
+    def _network(self):
+        if self.network is None:
+            raise ConnectionLost(f"no RL-Glue {self.kind} is connected (call accept() first)")
+        return self.network
+
+    def _exchange(self, network, code):
+        """Sends the send buffer as request `code` and reads the reply of the same code."""
         network.sendFrame(code)
-        got = network.recvFrame(f"its answer to {Network.codeName(code)}")
+        got = network.recvFrame(_ANSWER_TO.get(code) or (lambda: _answerTo(code)))
         if got != code:
             raise Network.ProtocolError(
                 f"{network.peer} answered {Network.codeName(code)} with "
@@ -141,11 +156,15 @@ class EnvironmentPeer(ProgramPeer):
         return observation
 
     def env_step(self, action):
-        network = self.request(Network.kEnvStep, lambda n: n.putAction(action))
-        terminal = network.getInt()
-        reward = network.getDouble()
-        observation = network.getObservation()
-        network.expectEnd()
+        # The per-step request, so written without the closure and wrappers of the others.
+        network = self._network()
+        network.clearSendBuffer()
+        network.sendBuffer.put_abstract_type(action)
+        reply = self._exchange(network, Network.kEnvStep).recvBuffer
+        terminal = reply.get_int()
+        reward = reply.get_double()
+        observation = reply.get_abstract_type(Observation)
+        reply.expect_end()
         return Reward_observation_terminal(reward, observation, terminal)
 
     def env_cleanup(self):

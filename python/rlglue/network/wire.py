@@ -39,6 +39,8 @@ _DOUBLE = struct.Struct(">d")
 # 50,000 ints + 50,000 doubles); usable where its 'i' and 'd' items are 4 and 8 bytes.
 _ARRAY_DECODE = array.array("i").itemsize == 4 and array.array("d").itemsize == 8
 _SWAP = sys.byteorder == "little"
+if numpy is not None:
+    _NUMPY_INT, _NUMPY_DOUBLE = numpy.dtype(">i4"), numpy.dtype(">f8")
 
 
 class ProtocolError(Exception):
@@ -68,11 +70,8 @@ def frame(code, payload=b""):
     return HEADER.pack(code, len(payload)) + payload
 
 
-_ARRAYS = ("intArray", "doubleArray", "charArray")
-
-
-def _as_sequence(values):
-    return () if values is None else values  # a None array is sent as empty
+_MISSING = object()  # an attribute the value does not have (None is an empty array)
+_EMPTY_ABSTRACT_TYPE = bytes(12)
 
 
 def _pack_numbers(kind, numpy_type, values, convert, what):
@@ -151,21 +150,39 @@ class Writer:
 
     def put_abstract_type(self, value):
         """An observation or action; None is sent empty, as the C codec sends a NULL pointer."""
-        if value is not None and not any(hasattr(value, name) for name in _ARRAYS):
+        if value is None:
+            self.data += _EMPTY_ABSTRACT_TYPE
+            return
+        ints = getattr(value, "intArray", _MISSING)
+        doubles = getattr(value, "doubleArray", _MISSING)
+        chars = getattr(value, "charArray", _MISSING)
+        if ints is _MISSING and doubles is _MISSING and chars is _MISSING:
             raise TypeError(f"cannot send {value!r} ({type(value).__name__}) as an observation "
                             f"or action: return an rlglue.types.Observation / Action (or any "
                             f"object with intArray, doubleArray and charArray)")
-        ints, doubles, chars = (_as_sequence(getattr(value, name, None)) for name in _ARRAYS)
-        chars = encode_chars(chars)
-        counts = (len(ints), len(doubles), len(chars))
-        if max(counts) > MAX_COUNT:
+        self.put_arrays(ints, doubles, chars)
+
+    def put_arrays(self, ints, doubles, chars):
+        """An abstract type from its three arrays (None or missing = empty)."""
+        ints = () if ints is None or ints is _MISSING else ints
+        doubles = () if doubles is None or doubles is _MISSING else doubles
+        if chars is None or chars is _MISSING or (type(chars) is list and not chars):
+            chars = b""
+        else:
+            chars = encode_chars(chars)
+        num_ints, num_doubles, num_chars = len(ints), len(doubles), len(chars)
+        if num_ints > MAX_COUNT or num_doubles > MAX_COUNT or num_chars > MAX_COUNT:
             raise ProtocolError(f"refusing to send an abstract type with (ints, doubles, chars) "
-                                f"= {counts}: more than {MAX_COUNT:,} of one kind, which RL-Glue "
-                                f"cores refuse")
-        self.data += _COUNTS.pack(*counts)
-        self.data += _pack_numbers("i", ">i4", ints, int, "intArray")
-        self.data += _pack_numbers("d", ">f8", doubles, float, "doubleArray")
-        self.data += chars
+                                f"= {(num_ints, num_doubles, num_chars)}: more than "
+                                f"{MAX_COUNT:,} of one kind, which RL-Glue cores refuse")
+        data = self.data
+        data += _COUNTS.pack(num_ints, num_doubles, num_chars)
+        if num_ints:
+            data += _pack_numbers("i", ">i4", ints, int, "intArray")
+        if num_doubles:
+            data += _pack_numbers("d", ">f8", doubles, float, "doubleArray")
+        if num_chars:
+            data += chars
 
     def put_reward_observation(self, value):
         """env_step's reply: int terminal, double reward, observation."""
@@ -184,8 +201,18 @@ class Reader:
     def __init__(self, payload=b"", what="payload", use_numpy=None):
         self.data = memoryview(bytes(payload))
         self.offset = 0
-        self.what = what
+        self._what = what
         self.use_numpy = numpy_enabled() if use_numpy is None else use_numpy
+
+    @property
+    def what(self):
+        """What the payload is, for messages; given as a text or a function giving it, so that
+        a reader per frame need not format one that no error will show."""
+        return self._what() if callable(self._what) else self._what
+
+    @what.setter
+    def what(self, what):
+        self._what = what
 
     def _take(self, size, field):
         end = self.offset + size
@@ -212,28 +239,44 @@ class Reader:
     def get_abstract_type(self, cls):
         """A new `cls` instance (Observation, Action, RL_Abstract_Type) with the three arrays."""
         counts = _COUNTS.unpack_from(self.data, self._take(12, "abstract type counts"))
-        if max(counts) > MAX_COUNT:
+        num_ints, num_doubles, num_chars = counts
+        if num_ints > MAX_COUNT or num_doubles > MAX_COUNT or num_chars > MAX_COUNT:
             raise ProtocolError(f"{self.what}: abstract type counts (ints, doubles, chars) = "
                                 f"{counts}: more than {MAX_COUNT:,} of one kind, refusing")
-        num_ints, num_doubles, num_chars = counts
+        start = self.offset
+        end = start + 4 * num_ints + 8 * num_doubles + num_chars
+        if end > len(self.data):
+            self._truncated_arrays(counts)
         result = cls()
-        start = self._take(4 * num_ints, f"{num_ints} ints")
-        result.intArray = self._numbers(start, num_ints, "i", numpy.int32 if numpy else None)
-        start = self._take(8 * num_doubles, f"{num_doubles} doubles")
-        result.doubleArray = self._numbers(start, num_doubles, "d",
-                                           numpy.float64 if numpy else None)
-        start = self._take(num_chars, f"{num_chars} chars")
-        result.charArray = list(bytes(self.data[start:self.offset]).decode(CHAR_ENCODING))
+        if num_ints:
+            result.intArray = self._numbers(start, num_ints, "i", numpy.int32 if numpy else None)
+            start += 4 * num_ints
+        else:
+            result.intArray = []
+        if num_doubles:
+            result.doubleArray = self._numbers(start, num_doubles, "d",
+                                               numpy.float64 if numpy else None)
+            start += 8 * num_doubles
+        else:
+            result.doubleArray = []
+        result.charArray = list(bytes(self.data[start:end]).decode(CHAR_ENCODING)) if num_chars else []
+        self.offset = end
         return result
 
+    def _truncated_arrays(self, counts):
+        """Raises for the first of the three arrays that the payload cuts short."""
+        for count, size, name in zip(counts, (4, 8, 1), ("ints", "doubles", "chars")):
+            self._take(size * count, f"{count} {name}")
+
     def _numbers(self, start, count, kind, numpy_type):
-        # Empty arrays stay [] even with numpy, as in the reference.
-        if self.use_numpy and count:
-            wire_type = ">i4" if kind == "i" else ">f8"
+        """`count` (> 0) numbers at `start`; empty arrays stay [] even with numpy, as in the
+        reference."""
+        if self.use_numpy:
+            wire_type = _NUMPY_INT if kind == "i" else _NUMPY_DOUBLE
             return numpy.frombuffer(self.data, wire_type, count, start).astype(numpy_type)
         if _ARRAY_DECODE and count > 64:
             values = array.array(kind)
-            values.frombytes(self.data[start:self.offset])
+            values.frombytes(self.data[start:start + count * values.itemsize])
             if _SWAP:
                 values.byteswap()
             return values.tolist()
