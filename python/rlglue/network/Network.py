@@ -83,6 +83,35 @@ def codeName(code):
     return f"{CODE_NAMES.get(code, 'unknown code')} ({code})"
 
 
+# A socket with a timeout makes Python poll() before every send and recv, one system call more
+# each. A reply is usually there by the time we read it (the peer runs as soon as our request
+# arrives), and a request always fits in the socket's buffer, so we first try the plain call on
+# the descriptor (non-blocking under a timeout) and wait through the socket, with its timeout,
+# only when it would block. POSIX only; elsewhere, and for objects that are not sockets, the
+# socket's own calls.
+_TRY_FD_FIRST = os.name == "posix" and hasattr(os, "readv")
+
+
+def _readNow(sock, view):
+    """Bytes read into `view` without waiting, 0 at EOF; None when that would have to wait."""
+    if not _TRY_FD_FIRST or type(sock) is not socket.socket:
+        return None
+    try:
+        return os.readv(sock.fileno(), [view])
+    except BlockingIOError:
+        return None
+
+
+def _writeNow(sock, data):
+    """How many bytes of `data` went out without waiting (0 when the buffer is full)."""
+    if not _TRY_FD_FIRST or type(sock) is not socket.socket:
+        return 0
+    try:
+        return os.write(sock.fileno(), data)
+    except BlockingIOError:
+        return 0
+
+
 class ConnectionLost(ConnectionError):
     """The core closed the connection, went silent past the I/O timeout, or never answered."""
 
@@ -187,8 +216,11 @@ class Network:
             self._log("sent", code, payload)
         if len(payload) > wire.MAX_FRAME_BYTES:
             wire.frame(code, payload)  # raises, naming the code and the size
+        data = wire.HEADER.pack(code, len(payload)) + payload
         try:
-            self.sock.sendall(wire.HEADER.pack(code, len(payload)) + payload)
+            sent = _writeNow(self.sock, data)
+            if sent < len(data):
+                self.sock.sendall(memoryview(data)[sent:])
         except OSError as err:
             raise ConnectionLost(f"RL-Glue Python {self.role} codec: sending {codeName(code)} "
                                  f"to {self.peer} failed ({err}); the core has gone away, "
@@ -212,8 +244,10 @@ class Network:
             if self._end - start < 8 + length:
                 self._fill(8 + length, waitingFor, code, length)
                 start = self._start
-            payload = bytes(self._inboxView[start + 8:start + 8 + length])
-            self._consume(8 + length)
+            self._start = end = start + 8 + length
+            payload = bytes(self._inboxView[start + 8:end])
+            if end == self._end:
+                self._start = self._end = 0  # the next read may fill the whole buffer
         else:
             payload = self._recvLarge(code, length)
         if self.trace:
@@ -241,8 +275,15 @@ class Network:
             # Through a copy: the two ranges may overlap.
             self._inbox[:have] = bytes(self._inboxView[self._start:self._end])
             self._start, self._end = 0, have
+        sock = self.sock
         while self._end - self._start < need:
-            got = self._recvInto(self._inboxView[self._end:], waitingFor, code, length)
+            view = self._inboxView[self._end:]
+            try:
+                got = _readNow(sock, view)
+                if got is None:
+                    got = sock.recv_into(view)
+            except OSError as err:
+                raise self._recvFailed(err, waitingFor, code, length) from None
             if not got:
                 have = self._end - self._start
                 raise self._eof(have - 8 if code is not None else have,
@@ -271,12 +312,6 @@ class Network:
                 raise self._eof(len(buf), size, what)
             buf += chunk
         return bytes(buf)
-
-    def _recvInto(self, view, waitingFor, code=None, length=None):
-        try:
-            return self.sock.recv_into(view)
-        except OSError as err:
-            raise self._recvFailed(err, waitingFor, code, length) from None
 
     def _recvChunk(self, size, waitingFor, code=None, length=None):
         try:

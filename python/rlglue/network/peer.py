@@ -161,9 +161,7 @@ class EnvironmentPeer(ProgramPeer):
         network.clearSendBuffer()
         network.sendBuffer.put_abstract_type(action)
         reply = self._exchange(network, Network.kEnvStep).recvBuffer
-        terminal = reply.get_int()
-        reward = reply.get_double()
-        observation = reply.get_abstract_type(Observation)
+        terminal, reward, observation = reply.get_reward_observation(Observation)
         reply.expect_end()
         return Reward_observation_terminal(reward, observation, terminal)
 

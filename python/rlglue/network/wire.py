@@ -33,6 +33,7 @@ _COUNTS = struct.Struct(">III")
 _INT = struct.Struct(">i")
 _UINT = struct.Struct(">I")
 _DOUBLE = struct.Struct(">d")
+_TERMINAL_REWARD = struct.Struct(">id")
 
 
 # array's tolist() decodes big arrays about twice as fast as struct.unpack (2.5 vs 4.3 ms for
@@ -230,6 +231,16 @@ class Reader:
 
     def get_double(self):
         return _DOUBLE.unpack_from(self.data, self._take(8, "double"))[0]
+
+    def get_reward_observation(self, cls):
+        """env_step's reply, (terminal, reward, observation): int terminal, double reward, an
+        abstract type as a new `cls`."""
+        if self.offset + 12 <= len(self.data):
+            terminal, reward = _TERMINAL_REWARD.unpack_from(self.data, self.offset)
+            self.offset += 12
+        else:  # the error of the first field cut short
+            terminal, reward = self.get_int(), self.get_double()
+        return terminal, reward, self.get_abstract_type(cls)
 
     def get_string(self):
         length = self.get_uint()
