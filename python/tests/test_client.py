@@ -2,10 +2,13 @@
 handshake, kRLTerm, a core that goes away, bytes that are not RL-Glue, RLGLUE_HOST/RLGLUE_PORT."""
 
 import os
+import socket
+import struct
 import subprocess
 import sys
 import threading
 import time
+import tracemalloc
 import unittest
 
 import support
@@ -135,6 +138,81 @@ class ScriptedCoreTest(unittest.TestCase):
         sock.sendall(hx("00000023 00000000"))
         thread.join(support.PROCESS_TIMEOUT_S)
         self.assertIsNone(thread.error)
+
+
+class FramingTest(unittest.TestCase):
+    """Network's receive buffer: a frame from whatever pieces the stream brings, what follows
+    it kept for the next one, big frames read in chunks, hostile lengths bounded."""
+
+    def setUp(self):
+        mine, self.other = socket.socketpair()
+        mine.settimeout(support.PROCESS_TIMEOUT_S)
+        self.addCleanup(mine.close)
+        self.addCleanup(self.other.close)
+        self.network = Network.Network("core")
+        self.network.sock = mine
+
+    def send_later(self, *pieces):
+        """Sends each piece from a thread (a big frame does not fit the socket's buffer)."""
+        thread = threading.Thread(target=lambda: [self.other.sendall(p) for p in pieces])
+        thread.start()
+        self.addCleanup(thread.join)
+
+    def test_two_frames_in_one_read_are_both_delivered_in_order(self):
+        self.other.sendall(hx("0000000d 00000002 abcd  0000000e 00000000  00000013 00000001 ff"))
+        self.assertEqual(self.network.recvFrame(), Network.kEnvStep)
+        self.assertEqual(bytes(self.network.recvBuffer.data), hx("abcd"))
+        self.assertEqual(self.network.recvFrame(), Network.kEnvCleanup)
+        self.assertEqual(bytes(self.network.recvBuffer.data), b"")
+        self.assertEqual(self.network.recvFrame(), Network.kEnvMessage)
+        self.assertEqual(bytes(self.network.recvBuffer.data), hx("ff"))
+
+    def test_a_frame_sent_a_byte_at_a_time_is_reassembled(self):
+        frame = hx("0000000b 00000005 00000001 41")
+        self.send_later(*(frame[i:i + 1] for i in range(len(frame))))
+        self.assertEqual(self.network.recvFrame(), Network.kEnvInit)
+        self.assertEqual(self.network.getString(), "A")
+
+    def test_a_frame_bigger_than_the_buffer_arrives_whole_and_the_next_one_after_it(self):
+        payload = bytes(range(256)) * 1024  # 256 KiB, four times the receive buffer
+        self.send_later(struct.pack(">iI", 13, len(payload)) + payload + hx("00000023 00000000"))
+        self.assertEqual(self.network.recvFrame(), Network.kEnvStep)
+        self.assertEqual(bytes(self.network.recvBuffer.data), payload)
+        self.assertEqual(self.network.recvFrame(), Network.kRLTerm)
+
+    def test_frames_straddling_the_end_of_the_buffer_are_read_whole(self):
+        small = hx("0000000d 00000004 01020304")
+        count = Network.kRecvBufferSize // len(small) + 3  # the stream runs past the buffer's end
+        self.send_later(small * count)
+        for _ in range(count):
+            self.assertEqual(self.network.recvFrame(), Network.kEnvStep)
+            self.assertEqual(bytes(self.network.recvBuffer.data), hx("01020304"))
+
+    def test_an_announced_length_allocates_only_the_bytes_that_arrive(self):
+        self.other.sendall(struct.pack(">iI", 13, 64 << 20) + bytes(1000))  # 64 MiB is legal
+        self.other.close()
+        tracemalloc.start()
+        try:
+            with self.assertRaises(Network.ConnectionLost) as raised:
+                self.network.recvFrame()
+            peak = tracemalloc.get_traced_memory()[1]
+        finally:
+            tracemalloc.stop()
+        self.assertLess(peak, 4 << 20)
+        self.assertIn("closed the connection (EOF) after 1000 of 67108864 bytes while we waited "
+                      "for the 67108864-byte payload of kEnvStep (13)", str(raised.exception))
+
+    def test_what_a_wait_was_for_is_named_when_it_fails(self):
+        self.other.close()
+        with self.assertRaisesRegex(Network.ConnectionLost, "EOF\\) while we waited for its "
+                                                            "answer to kEnvStep"):
+            self.network.recvFrame(lambda: "its answer to kEnvStep")
+
+    def test_a_silent_peer_is_connection_lost_after_the_timeout(self):
+        self.network.sock.settimeout(0.2)
+        with self.assertRaisesRegex(Network.ConnectionLost, "sent nothing within the I/O timeout "
+                                                            "while we waited for the next request"):
+            self.network.recvFrame()
 
 
 class ExperimentTest(unittest.TestCase):

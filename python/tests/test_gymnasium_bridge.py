@@ -3,7 +3,9 @@ RL-Glue, RLGlueEnv over RL-Glue environment programs. Needs gymnasium (build/ven
 through-core tests need RLBRIDGE_BINARY."""
 
 import math
+import re
 import unittest
+from unittest import mock
 
 import bridge_support
 import support
@@ -18,6 +20,7 @@ from gymnasium.utils.env_checker import check_env  # noqa: E402
 from rlglue.gymnasium import RLGlueEnv  # noqa: E402
 from rlglue.gymnasium.served import EnvironmentRaised, GymnasiumEnvironment  # noqa: E402
 from rlglue.gymnasium.spaces import UnsupportedSpace, codec_for, spaces_from_task_spec  # noqa: E402
+from rlglue.network import Network, wire  # noqa: E402
 from rlglue.network.Network import ConnectionLost  # noqa: E402
 from rlglue.types import Action  # noqa: E402
 
@@ -167,6 +170,67 @@ class RLGlueEnvTest(unittest.TestCase):
         self.assertEqual(status, 1)
         self.assertIn("step() raised FloatingPointError", err)
         env.close()
+
+    def connected(self, program):
+        env = RLGlueEnv("127.0.0.1", 0, connect=False)
+        self.program(env, "serve-env", program)
+        env.connect()
+        self.addCleanup(env.close)
+        env.reset(seed=1)
+        return env
+
+    def sent_bytes(self, env, action):
+        """The payload the step would send for `action`, checked and encoded the fast way, or
+        None when the fast way leaves it to the space's own check."""
+        fast = env._fast_action(action)
+        if fast is None:
+            return None
+        writer = wire.Writer()
+        writer.put_abstract_type(fast)
+        return bytes(writer.data)
+
+    def codec_bytes(self, env, action):
+        writer = wire.Writer()
+        writer.put_abstract_type(env._actions.to_rlglue(action, Action))
+        return bytes(writer.data)
+
+    def test_discrete_and_box_actions_are_sent_as_the_codec_encodes_them(self):
+        grid = self.connected("grid")
+        for value in (0, 3, np.int64(2), np.int32(1), np.uint8(3)):
+            with self.subTest(value=repr(value)):
+                self.assertEqual(self.sent_bytes(grid, value), self.codec_bytes(grid, value))
+        cheetah = self.connected("half-cheetah")
+        for value in ([0.1] * 6, (-1.0, 1.0, -0.0, 0.0, 0.5, 1e-300),
+                      np.linspace(-1, 1, 6, dtype=np.float32), cheetah.action_space.sample()):
+            with self.subTest(value=value):
+                self.assertEqual(self.sent_bytes(cheetah, value), self.codec_bytes(cheetah, value))
+
+    def test_actions_the_fast_check_does_not_vouch_for_get_the_spaces_own_verdict(self):
+        grid = self.connected("grid")
+        self.assertIsNone(self.sent_bytes(grid, True))  # bool: Discrete.contains decides
+        grid.step(True)
+        cheetah = self.connected("half-cheetah")
+        for bad in (4, -1, np.int64(4), np.uint64(1), 1.0, "1"):
+            with self.subTest(bad=repr(bad)), self.assertRaisesRegex(
+                    ValueError, rf"action {re.escape(repr(bad))} is outside the action space "
+                                rf"Discrete\(4\) of the RL-Glue environment at 127.0.0.1"):
+                grid.step(bad)
+        for bad in ([2.0] * 6, [0.0] * 5, [[0.0] * 6], [0.0] * 5 + [math.nan]):
+            with self.subTest(bad=bad), self.assertRaisesRegex(
+                    ValueError, r"is outside the action space Box\(-1.0, 1.0, \(6,\), float64\)"):
+                cheetah.step(bad)
+        grid.step(np.int64(1))  # the refusals sent nothing: the programs are still in step
+        cheetah.step([0.0] * 6)
+
+    def test_a_step_formats_no_message_and_does_no_trace_work_when_tracing_is_off(self):
+        env = self.connected("cart-pole-swing-up")
+        calls = []
+        with mock.patch.object(Network, "codeName", lambda code: calls.append(code) or ""), \
+                mock.patch.object(Network.Network, "_log", lambda *args: calls.append(args)):
+            for _ in range(50):
+                if env.step(env.action_space.sample())[2]:
+                    env.reset()
+        self.assertEqual(calls, [])
 
     def test_no_program_within_the_accept_timeout_is_connection_lost_naming_the_port(self):
         env = RLGlueEnv("127.0.0.1", 0, accept_timeout=0.2, connect=False)
