@@ -55,14 +55,15 @@ kDefaultPort = 4096
 kRetryTimeout = 2  # seconds between connection attempts, as every reference codec
 
 kDefaultBufferSize = 4096
-# The persistent receive buffer (bytes): a frame that fits is read by one recv_into in the usual
-# case; a bigger one is read in chunks into a buffer of its own that grows only as its bytes
-# arrive, so a hostile length field cannot make us allocate what was never sent.
-kRecvBufferSize = 64 << 10
-kRecvChunk = 1 << 20
 kIntSize = 4
 kDoubleSize = 8
 kCharSize = 1
+
+# The persistent receive buffer (bytes): a frame that fits is read by one read in the usual
+# case; a bigger one is read in chunks of kRecvChunk into a buffer of its own that grows only as
+# its bytes arrive, so a hostile length field cannot make us allocate what was never sent.
+kRecvBufferSize = 64 << 10
+kRecvChunk = 1 << 20
 
 kUnknownMessage = "Unknown Message: %s\n"
 
@@ -85,31 +86,11 @@ def codeName(code):
 
 # A socket with a timeout makes Python poll() before every send and recv, one system call more
 # each. A reply is usually there by the time we read it (the peer runs as soon as our request
-# arrives), and a request always fits in the socket's buffer, so we first try the plain call on
-# the descriptor (non-blocking under a timeout) and wait through the socket, with its timeout,
-# only when it would block. POSIX only; elsewhere, and for objects that are not sockets, the
-# socket's own calls.
+# arrives), and a request always fits in the socket's buffer, so sendFrame and _fill first try
+# the plain call on the descriptor (non-blocking under a timeout) and wait through the socket,
+# with its timeout, only when that would block. POSIX only; elsewhere, and for objects that are
+# not sockets, only the socket's own calls.
 _TRY_FD_FIRST = os.name == "posix" and hasattr(os, "readv")
-
-
-def _readNow(sock, view):
-    """Bytes read into `view` without waiting, 0 at EOF; None when that would have to wait."""
-    if not _TRY_FD_FIRST or type(sock) is not socket.socket:
-        return None
-    try:
-        return os.readv(sock.fileno(), [view])
-    except BlockingIOError:
-        return None
-
-
-def _writeNow(sock, data):
-    """How many bytes of `data` went out without waiting (0 when the buffer is full)."""
-    if not _TRY_FD_FIRST or type(sock) is not socket.socket:
-        return 0
-    try:
-        return os.write(sock.fileno(), data)
-    except BlockingIOError:
-        return 0
 
 
 class ConnectionLost(ConnectionError):
@@ -217,10 +198,16 @@ class Network:
         if len(payload) > wire.MAX_FRAME_BYTES:
             wire.frame(code, payload)  # raises, naming the code and the size
         data = wire.HEADER.pack(code, len(payload)) + payload
+        sock = self.sock
         try:
-            sent = _writeNow(self.sock, data)
+            sent = 0
+            if _TRY_FD_FIRST and type(sock) is socket.socket:
+                try:
+                    sent = os.write(sock.fileno(), data)
+                except BlockingIOError:
+                    pass
             if sent < len(data):
-                self.sock.sendall(memoryview(data)[sent:])
+                sock.sendall(memoryview(data)[sent:])
         except OSError as err:
             raise ConnectionLost(f"RL-Glue Python {self.role} codec: sending {codeName(code)} "
                                  f"to {self.peer} failed ({err}); the core has gone away, "
@@ -276,10 +263,16 @@ class Network:
             self._inbox[:have] = bytes(self._inboxView[self._start:self._end])
             self._start, self._end = 0, have
         sock = self.sock
+        fdFirst = _TRY_FD_FIRST and type(sock) is socket.socket
         while self._end - self._start < need:
             view = self._inboxView[self._end:]
             try:
-                got = _readNow(sock, view)
+                got = None
+                if fdFirst:
+                    try:
+                        got = os.readv(sock.fileno(), [view])
+                    except BlockingIOError:
+                        pass
                 if got is None:
                     got = sock.recv_into(view)
             except OSError as err:

@@ -13,7 +13,7 @@ hanging; a dead one raises it at once (EOF).
 import socket
 import time
 
-from rlglue.network import Network
+from rlglue.network import Network, wire
 from rlglue.network.Network import ConnectionLost
 from rlglue.types import Observation, Reward_observation_terminal
 
@@ -157,9 +157,11 @@ class EnvironmentPeer(ProgramPeer):
 
     def env_step(self, action):
         # The per-step request, so written without the closure and wrappers of the others.
-        network = self._network()
-        network.clearSendBuffer()
-        network.sendBuffer.put_abstract_type(action)
+        network = self.network
+        if network is None:
+            network = self._network()  # raises
+        network.sendBuffer = writer = wire.Writer()
+        writer.put_abstract_type(action)
         reply = self._exchange(network, Network.kEnvStep).recvBuffer
         terminal, reward, observation = reply.get_reward_observation(Observation)
         reply.expect_end()
