@@ -3,7 +3,9 @@
 1. one RLGlueEnv.step over `rlbridge serve-env cart-pole-swing-up` beside a bare loopback
    ping-pong of frames of the same sizes (kEnvStep with one int, a reply with the observation's
    doubles) against a minimal Python echo process, and the plain EnvironmentPeer.env_step (the
-   codec without Gymnasium's conversions);
+   codec without Gymnasium's conversions); then the same kEnvStep bytes written and read raw on
+   the RLGlueEnv's own connection (no codec at all), the floor any client of that serve-env can
+   reach: the ping-pong's echo does no physics and no decoding, serve-env does both;
 2. steps/s of a whole RL-Glue experiment through `rlbridge core` (`serve-agent random`,
    `rlbridge experiment --total-steps N`) with Gymnasium's CartPole-v1 served by
    `python -m rlglue.gymnasium serve` beside `rlbridge serve-env cart-pole-swing-up`, the nearest
@@ -117,13 +119,34 @@ def rlglue_env_steps(steps):
     def bare_step(action):
         return env.peer.env_step(bare_actions[0]).terminal
 
+    # The raw row: the client of ping_pong (blocking socket, sendall, recv_into until the
+    # reply's length), on this connection, with a one-int action.
+    sock = env.peer.network.sock
+    request = struct.pack(">iIIIIi", 13, 16, 1, 0, 0, 0)  # kEnvStep, counts (1, 0, 0), action 0
+    buf = bytearray(1 << 16)
+    view = memoryview(buf)
+
+    def raw_step(action):
+        sock.sendall(request)
+        got = 0
+        while got < 8 or got < 8 + struct.unpack_from(">I", buf, 4)[0]:
+            chunk = sock.recv_into(view[got:])
+            if not chunk:
+                raise ConnectionError(f"serve-env {BENCH_ENV} closed the connection")
+            got += chunk
+        return struct.unpack_from(">i", buf, 8)[0]  # terminal
+
     run(gym_step, 200)
     gym_us = run(gym_step, steps)
     bare_us = run(bare_step, steps)
+    timeout = sock.gettimeout()
+    sock.settimeout(None)
+    raw_us = run(raw_step, steps)
+    sock.settimeout(timeout)
     size = env.observation_space.shape[0]
     env.close()
     proc.wait(timeout=10)
-    return gym_us, bare_us, size
+    return gym_us, bare_us, raw_us, size
 
 
 def through_core(env_command, total_steps):
@@ -158,13 +181,15 @@ def through_core(env_command, total_steps):
 
 def main():
     steps = int(sys.argv[1]) if len(sys.argv) > 1 else 20000
-    gym_us, peer_us, size = rlglue_env_steps(steps)
+    gym_us, peer_us, raw_us, size = rlglue_env_steps(steps)
     bare_rt = ping_pong(steps, size)
     print(f"loopback ping-pong (Python echo, env_step-sized frames): {bare_rt:7.1f} us per round trip")
     print(f"RLGlueEnv.step over serve-env {BENCH_ENV}:       {gym_us:7.1f} us "
           f"= {gym_us / bare_rt:.2f} round trips")
     print(f"EnvironmentPeer.env_step (codec only, no Gymnasium):    {peer_us:7.1f} us "
           f"= {peer_us / bare_rt:.2f} round trips")
+    print(f"raw kEnvStep bytes to the same serve-env (no codec):   {raw_us:7.1f} us "
+          f"= {raw_us / bare_rt:.2f} round trips")
     python_env = [sys.executable, "-m", "rlglue.gymnasium", "serve", "CartPole-v1"]
     native_env = [RLBRIDGE, "serve-env", "cart-pole-swing-up"]
     for name, command in (("Gymnasium CartPole-v1 served (Python)", python_env),
