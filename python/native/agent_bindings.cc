@@ -35,11 +35,11 @@ DescriptionOfSpaces SpacesFrom(const nb::dict& description) {
     for (const auto& [min, max] : pairs) out.push_back({min, max});
     return out;
   };
-  DescriptionOfSpaces spaces{ParseProblemType(nb::cast<std::string>(description["problem_type"])),
-                             bounds(nb::cast<Bounds>(description["observation"])),
-                             bounds(nb::cast<Bounds>(description["action"])),
-                             {},
-                             nb::cast<double>(description["discount"]),
+  DescriptionOfSpaces spaces{{ParseProblemType(nb::cast<std::string>(description["problem_type"])),
+                              bounds(nb::cast<Bounds>(description["observation"])),
+                              bounds(nb::cast<Bounds>(description["action"])),
+                              {},
+                              nb::cast<double>(description["discount"])},
                              {}};
   const auto reward = nb::cast<std::pair<std::optional<double>, std::optional<double>>>(description["reward"]);
   spaces.reward = {reward.first, reward.second};
@@ -226,13 +226,7 @@ void BindAgents(nb::module_& module) {
            },
            nb::arg("name"), nb::arg("description"), nb::arg("parameters"), nb::arg("seed"))
       .def_prop_ro("name", [](AgentHandle& self) { return self.agent->Name(); })
-      .def("parameters",
-           [](AgentHandle& self) {
-             nb::dict values;
-             for (const ParameterInfo& info : self.agent->Agent().Parameters().Describe())
-               values[info.path.c_str()] = info.value;
-             return values;
-           })
+      .def("parameters", [](AgentHandle& self) { return ParameterValues(self.agent->Agent()); })
       .def("reported", [](AgentHandle& self) { return self.agent->Reported(); })
       .def("episode_started",
            [](AgentHandle& self, AnyArray observation) {

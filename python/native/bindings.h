@@ -3,7 +3,12 @@
 
 #include <nanobind/nanobind.h>
 
+#include "core/component.h"
+
 namespace rlbridge::python {
+
+// A component's parameter values now, path -> text (Environment.parameters, Agent.parameters).
+nanobind::dict ParameterValues(const Component& component);
 
 void BindRegistry(nanobind::module_& module);     // registry_bindings.cc
 void BindEnvironments(nanobind::module_& module); // module.cc

@@ -39,6 +39,16 @@ void CheckArray(const AnyArray& array, bool int_elements, std::size_t rows, std:
                                 std::to_string(want));
 }
 
+}  // namespace
+
+nb::dict ParameterValues(const Component& component) {
+  nb::dict values;
+  for (const ParameterInfo& info : component.Parameters().Describe()) values[info.path.c_str()] = info.value;
+  return values;
+}
+
+namespace {
+
 nb::dict SpacesDict(const NativeSpaces& spaces) {
   auto bounds = [](const std::vector<Bound>& dimensions) {
     nb::list rows;
@@ -111,13 +121,7 @@ void BindEnvironments(nb::module_& module) {
       .def_prop_ro("name", [](EnvironmentHandle& self) { return self.environment->Name(); })
       .def_prop_ro("spaces", [](EnvironmentHandle& self) { return SpacesDict(self.environment->Spaces()); })
       .def_prop_ro("has_presenter", [](EnvironmentHandle& self) { return HasPresenter(self.environment->Name()); })
-      .def("parameters",
-           [](EnvironmentHandle& self) {
-             nb::dict values;
-             for (const ParameterInfo& info : self.environment->Environment().Parameters().Describe())
-               values[info.path.c_str()] = info.value;
-             return values;
-           })
+      .def("parameters", [](EnvironmentHandle& self) { return ParameterValues(self.environment->Environment()); })
       .def("seed", [](EnvironmentHandle& self, std::uint64_t seed) { self.environment->Seed(seed); })
       .def("reset",
            [](EnvironmentHandle& self) {

@@ -18,13 +18,9 @@
 
 namespace rlbridge::python {
 
-// What Python's spaces say (rlbridge/spaces.py description_from): the problem type and bounds.
-struct DescriptionOfSpaces {
-  ProblemType problem_type;
-  std::vector<Bound> observation;
-  std::vector<Bound> action;
-  Bound reward;
-  double discount = 1;
+// What Python's spaces say (rlbridge/spaces.py description_from): an environment's spaces, and
+// what a neural agent normalises unbounded elements by.
+struct DescriptionOfSpaces : NativeSpaces {
   // (average, standard deviation) per observation element, or empty: unknown.
   std::vector<std::pair<double, double>> observation_stats;
 };
