@@ -86,6 +86,19 @@ def test_keyboard_interrupt_stops_cleanly_keeping_complete_rows(tmp_path):
     assert all(len(row.split(",")) == 4 for row in rows)
 
 
+def test_after_ctrl_c_a_rerun_in_the_same_folder_completes_and_replaces_the_rows(tmp_path):
+    # What a user does next: Ctrl-C, then the same call again, same interpreter, same folder.
+    with pytest.raises(KeyboardInterrupt):
+        rlbridge.run(env=Failing(gymnasium.make("CartPole-v1"), 200, KeyboardInterrupt()), agent="random",
+                     episodes=50, seed=0, out=tmp_path, report=SPEC)
+    interrupted = read(tmp_path / "episodes.csv")
+    result = rlbridge.run(env="CartPole-v1", agent="random", episodes=50, seed=0, out=tmp_path, report=SPEC)
+    assert result.runs[0].outcome == "completed" and result.runs[0].episodes == 50
+    rows = read(tmp_path / "episodes.csv")
+    assert len(rows) == 51 and len(rows) > len(interrupted)
+    assert [int(row.split(",")[0]) for row in rows[1:]] == list(range(1, 51))
+
+
 @pytest.mark.parametrize("kwargs,error,match", [
     ({"agent": "actor-critc"}, ValueError, "did you mean 'actor-critic'"),
     ({"agent_parameters": {"a_step_sise": 0.1}}, ValueError, "a_step_sise"),
