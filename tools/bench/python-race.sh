@@ -21,28 +21,11 @@ if ! compgen -G "$native_dir/_native*.so" >/dev/null; then
        "tools/setup/python-venv.sh $build/venv && tools/setup/build.sh $build -DCMAKE_BUILD_TYPE=Release -- _native" >&2
   exit 1
 fi
-stamp=$venv/.requirements.sha256
-want=$(sha256sum "$requirements" | cut -d' ' -f1)
-if [[ -x $venv/bin/python && -f $stamp && $(cat "$stamp") == "$want" ]]; then
-  echo "python-race: $venv is up to date"
-else
-  python=
-  for candidate in python3 /usr/bin/python3; do
-    if command -v "$candidate" >/dev/null && "$candidate" -c 'import venv, ensurepip' 2>/dev/null; then
-      python=$candidate; break
-    fi
-  done
-  [[ -n $python ]] || { echo "python-race: no python3 with venv and ensurepip (run tools/setup/install-deps.sh)" >&2; exit 1; }
-  echo "python-race: creating $venv with $($python --version) and $(basename "$requirements")"
-  rm -rf "$venv"
-  "$python" -m venv "$venv"
-  if ! "$venv/bin/python" -m pip install --quiet --disable-pip-version-check --no-input -r "$requirements"; then
-    echo "python-race: pip could not install $requirements into $venv (pip's error is above: no" \
-         "network, or no envpool 1.2.5 wheel for $($python --version) on $(uname -m)); the table" \
-         "without EnvPool: build/venv/bin/python tests/bench/python/env_step_speed.py" >&2
-    exit 1
-  fi
-  echo "$want" > "$stamp"
+if ! "$root/tools/setup/python-venv.sh" "$venv" "$requirements"; then
+  echo "python-race: pip could not install $requirements into $venv (pip's error is above: no" \
+       "network, or no envpool 1.2.5 wheel for this Python on $(uname -m)); the table" \
+       "without EnvPool: build/venv/bin/python tests/bench/python/env_step_speed.py" >&2
+  exit 1
 fi
 # The build's module and this checkout's Python files, as python/CMakeLists.txt gives the tests.
 PYTHONPATH=$root/python${PYTHONPATH:+:$PYTHONPATH} RLBRIDGE_NATIVE_DIR=$native_dir \

@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # Creates (or brings up to date) the virtual environment the Python side builds and tests in:
-#   python-venv.sh VENV_DIR
-# Installs python/requirements.txt (every version pinned) from PyPI. Idempotent: a stamp holding
+#   python-venv.sh VENV_DIR [REQUIREMENTS]
+# Installs REQUIREMENTS (default python/requirements.txt; every version pinned) from PyPI. Idempotent: a stamp holding
 # the requirements' hash makes a second run a no-op. Nothing goes into the system Python.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 venv=$1
-requirements=$root/python/requirements.txt
+requirements=${2:-$root/python/requirements.txt}
 stamp=$venv/.requirements.sha256
 want=$(sha256sum "$requirements" | cut -d' ' -f1)
 if [[ -x $venv/bin/python && -f $stamp && $(cat "$stamp") == "$want" ]]; then
@@ -21,7 +21,7 @@ for candidate in python3 /usr/bin/python3; do
   fi
 done
 [[ -n $python ]] || { echo "python-venv: no python3 with venv and ensurepip (run tools/setup/install-deps.sh)" >&2; exit 1; }
-echo "python-venv: creating $venv with $($python --version) and python/requirements.txt"
+echo "python-venv: creating $venv with $($python --version) and ${requirements#"$root"/}"
 "$python" -m venv "$venv"
 "$venv/bin/python" -m pip install --quiet --disable-pip-version-check --no-input -r "$requirements"
 echo "$want" > "$stamp"
